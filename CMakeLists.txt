@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.22)
+project(fitbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(FitbenchDependencies)
+
+# Warnings for the project's own code only (third-party includes are SYSTEM).
+add_library(fitbench_warnings INTERFACE)
+target_compile_options(fitbench_warnings INTERFACE -Wall -Wextra -Wpedantic)
+option(FITBENCH_WERROR "Treat warnings as errors" ON)
+if(FITBENCH_WERROR)
+  target_compile_options(fitbench_warnings INTERFACE -Werror)
+endif()
+
+# Absolute path of the source tree's data (URDFs, scene YAMLs) for the binaries.
+set(FITBENCH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+enable_testing()
+add_subdirectory(controllers)
+add_subdirectory(meshes)
+add_subdirectory(scenes)
+add_subdirectory(bench)
+add_subdirectory(tests)

@@ -1,0 +1,116 @@
+// fitbench: the command-line entry point. Exit codes: 0 success, 1 runtime
+// failure, 2 usage error (bad option, file or value).
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+#include <string>
+
+#include "fitbench/controllers/controller.h"
+#include "fitbench/scenes/simulation.h"
+
+namespace {
+
+using namespace fitbench;
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+double percentile(std::vector<float> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
+  return v[i];
+}
+
+std::string defaultUrdf() { return std::string(FITBENCH_DATA_DIR) + "/scenes/robots/panda_ft.urdf"; }
+
+int runDemo(const std::string& controller_name, double duration_s, int substeps, const std::string& urdf,
+            bool friction) {
+  scenes::SimulationConfig cfg;
+  cfg.arm.urdf_path = urdf;
+  cfg.arm.friction.enabled = friction;
+  cfg.loop.substeps = substeps;
+  scenes::Simulation sim(cfg);
+  std::unique_ptr<controllers::Controller> ctrl;
+  try {
+    ctrl = controllers::ControllerRegistry::instance().create(controller_name, {}, sim.controllerModel(),
+                                                              cfg.loop.period_s);
+  } catch (const controllers::ConfigError& e) {
+    throw UsageError(e.what());
+  }
+  const Eigen::Vector3d p0 = sim.arm().linkPose(cfg.arm.tool_link).translation();
+  sim.start(*ctrl);
+  const long n = static_cast<long>(duration_s / cfg.loop.period_s + 0.5);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < n; ++k)
+    if (sim.cycle(*ctrl) != controllers::UpdateStatus::kOk) throw std::runtime_error("controller update failed");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Eigen::Vector3d p1 = sim.arm().linkPose(cfg.arm.tool_link).translation();
+  const auto& lat = sim.updateLatencies_us();
+  std::printf("demo: %s, arm in free space, %.1f s at 1 kHz, %d physics substeps per cycle\n",
+              controller_name.c_str(), sim.time_s(), substeps);
+  std::printf("  tool drift            %.3e m\n", (p1 - p0).norm());
+  std::printf("  F/T reading (comp.)   |F| = %.3e N\n", sim.sense().F_ext_S.head<3>().norm());
+  std::printf("  wall time             %.3f s, real-time factor %.1f\n", wall, sim.time_s() / wall);
+  std::printf("  update latency        p50 %.2f us, p99 %.2f us, max %.2f us, over 1 ms: %ld\n",
+              percentile(lat, 0.5), percentile(lat, 0.99), lat.empty() ? 0.0 : *std::max_element(lat.begin(), lat.end()),
+              static_cast<long>(std::count_if(lat.begin(), lat.end(), [](float x) { return x > 1000.0f; })));
+  return 0;
+}
+
+int listControllers() {
+  const auto& reg = controllers::ControllerRegistry::instance();
+  for (const auto& name : reg.names()) {
+    const auto* info = reg.find(name);
+    std::printf("%s\n    %s\n", name.c_str(), info->description.c_str());
+    for (const auto& p : info->params)
+      std::printf("    - %s (default %s): %s\n", p.name.c_str(), p.default_value.c_str(), p.description.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fitbench: a benchmark of force controllers for contact-rich robotic assembly"};
+  app.require_subcommand(1);
+
+  auto* demo = app.add_subcommand("demo", "Run a short free-space episode of the arm with a controller and print "
+                                          "drift, real-time factor and update latency");
+  std::string controller = "joint_pd";
+  double duration = 2.0;
+  int substeps = 2;
+  std::string urdf = defaultUrdf();
+  bool no_friction = false;
+  demo->add_option("--controller", controller, "registered controller name (see `fitbench controllers`)")
+      ->capture_default_str();
+  demo->add_option("--duration", duration, "simulated seconds")->check(CLI::PositiveNumber)->capture_default_str();
+  demo->add_option("--substeps", substeps, "physics substeps per 1 ms control cycle")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  demo->add_option("--urdf", urdf, "robot description")->check(CLI::ExistingFile)->capture_default_str();
+  demo->add_flag("--no-friction", no_friction, "turn joint friction off");
+
+  auto* ctrls = app.add_subcommand("controllers", "List the registered controllers and their parameters");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*demo) return runDemo(controller, duration, substeps, urdf, !no_friction);
+    if (*ctrls) return listControllers();
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "fitbench: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fitbench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,13 @@
+# fitbench::controllers — the controller zoo and the robot model it needs.
+# Depends on Eigen and KDL only; never on Bullet.
+add_library(fitbench_controllers
+  src/robot_model.cpp
+  src/params.cpp
+  src/registry.cpp
+  src/joint_controllers.cpp)
+add_library(fitbench::controllers ALIAS fitbench_controllers)
+target_include_directories(fitbench_controllers PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(fitbench_controllers
+  PUBLIC Eigen3::Eigen
+  PRIVATE fitbench::kdl fitbench::urdfdom fitbench_warnings)

@@ -1,0 +1,74 @@
+// The one controller interface of the zoo, ros2_control-like without ROS:
+//   construct (configure: validate Params, compute coefficients, allocate)
+//   -> reset(first input)                (clears state)
+//   -> update(input, tau) once per cycle (real-time safe: no allocation, lock,
+//                                          I/O or exception; status code only)
+// Controllers see only what a real robot's 1 kHz callback sees: encoder
+// positions and the wrist F/T reading. Velocities and accelerations are the
+// controller's own filtered derivatives.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fitbench/controllers/params.h"
+#include "fitbench/controllers/robot_model.h"
+#include "fitbench/controllers/types.h"
+
+namespace fitbench::controllers {
+
+struct ControllerInput {
+  double t_s = 0.0;         // time since the episode started
+  double period_s = 1e-3;   // control period
+  Vector7 q_rad = Vector7::Zero();  // joint encoder positions
+  // Wrench the environment exerts on the robot through the tool, at the origin of
+  // the sensor frame S, expressed in S, tool gravity compensated. [N,N,N,Nm,Nm,Nm]
+  Vector6 F_ext_S = Vector6::Zero();
+};
+
+enum class UpdateStatus { kOk = 0, kModelFailure, kNonFinite };
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual void reset(const ControllerInput& first) = 0;
+  // Writes the commanded joint torques. Must not allocate, lock or throw.
+  virtual UpdateStatus update(const ControllerInput& in, Vector7& tau_Nm) noexcept = 0;
+};
+
+struct ParamInfo {
+  std::string name;
+  std::string default_value;  // as text, for listings
+  std::string description;    // with unit
+};
+
+using ControllerFactory =
+    std::function<std::unique_ptr<Controller>(const Params&, std::shared_ptr<const RobotModel>, double period_s)>;
+
+struct ControllerInfo {
+  std::string name;
+  std::string description;
+  std::vector<ParamInfo> params;
+  ControllerFactory create;
+};
+
+// Controllers by name. The built-in ones are registered on first use; a user adds
+// one with ControllerRegistry::instance().add({...}) before running a suite.
+class ControllerRegistry {
+ public:
+  static ControllerRegistry& instance();
+  void add(ControllerInfo info);  // throws if the name is taken
+  const ControllerInfo* find(const std::string& name) const;
+  std::vector<std::string> names() const;
+  // Throws ConfigError for an unknown name or a bad configuration.
+  std::unique_ptr<Controller> create(const std::string& name, const Params& params,
+                                     std::shared_ptr<const RobotModel> model, double period_s) const;
+
+ private:
+  ControllerRegistry();
+  std::vector<ControllerInfo> infos_;
+};
+
+}  // namespace fitbench::controllers

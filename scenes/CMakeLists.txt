@@ -1,0 +1,13 @@
+# fitbench::scenes — Bullet worlds: the arm, its sensors, the 1 kHz loop, scenes.
+add_library(fitbench_scenes
+  src/physics_world.cpp
+  src/arm.cpp
+  src/ft_sensor.cpp
+  src/simulation.cpp)
+add_library(fitbench::scenes ALIAS fitbench_scenes)
+target_include_directories(fitbench_scenes PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(fitbench_scenes
+  PUBLIC fitbench::controllers fitbench::meshes fitbench::bullet
+  PRIVATE fitbench::urdfdom yaml-cpp fitbench_warnings)
+target_compile_definitions(fitbench_scenes PUBLIC FITBENCH_DATA_DIR="${FITBENCH_DATA_DIR}")

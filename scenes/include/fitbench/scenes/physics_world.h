@@ -1,0 +1,44 @@
+// A double-precision Bullet multibody world with the settings fitbench needs at
+// micrometre scale: absolute contact breaking threshold, no sleeping, a
+// deterministic single-threaded solver.
+#pragma once
+
+#include <memory>
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+namespace fitbench::scenes {
+
+static_assert(sizeof(btScalar) == sizeof(double), "fitbench needs Bullet's double-precision build");
+
+struct SolverSettings {
+  int iterations = 50;
+  double erp = 0.2;               // [-] position error reduction of contacts
+  bool split_impulse = false;
+  double contact_breaking_threshold_m = 1e-3;  // absolute, see FEASIBILITY.md
+  double residual_threshold = 1e-12;  // [(N s)^2] early exit of the solver iterations
+};
+
+class PhysicsWorld {
+ public:
+  explicit PhysicsWorld(const SolverSettings& settings = {});
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  btMultiBodyDynamicsWorld& world() { return *world_; }
+  btCollisionDispatcher& dispatcher() { return *dispatcher_; }
+  // One fixed step of dt seconds (no interpolation substeps).
+  void step(double dt_s);
+
+ private:
+  std::unique_ptr<btDefaultCollisionConfiguration> config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btBroadphaseInterface> broadphase_;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver_;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+};
+
+}  // namespace fitbench::scenes

@@ -1,0 +1,109 @@
+#include "fitbench/scenes/ft_sensor.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <cmath>
+
+#include "bullet_convert.h"
+
+namespace fitbench::scenes {
+
+FtSensor::FtSensor(Arm& arm, const FtSensorConfig& config)
+    : arm_(arm), config_(config), rng_(config.seed), body_(arm.sensorBulletLink()) {
+  if (!(config.sample_rate_hz > 0.0)) throw std::invalid_argument("ft_sensor.sample_rate_hz must be > 0");
+  if (config.lowpass_cutoff_hz < 0.0) throw std::invalid_argument("ft_sensor.lowpass_cutoff_hz must be >= 0");
+  for (int i = 0; i < 6; ++i)
+    if (config.noise_sigma(i) < 0.0 || config.resolution(i) < 0.0)
+      throw std::invalid_argument("ft_sensor.noise_sigma and ft_sensor.resolution must be >= 0");
+  reset();
+}
+
+void FtSensor::reset() {
+  rng_ = Rng(config_.seed);
+  first_ = true;
+  true_S_.setZero();
+  filtered_S_.setZero();
+  reading_S_.setZero();
+  time_since_sample_s_ = 1e9;  // sample at the first substep
+}
+
+void FtSensor::beforeSubstep() {
+  const Arm::BodyState s = arm_.bodyState(body_);
+  v_prev_ = s.v_WCm_W;
+  w_prev_ = s.w_WC_W;
+}
+
+void FtSensor::afterSubstep(double dt) {
+  const Arm::BodyState s = arm_.bodyState(body_);
+  const double m = arm_.bodyMass(body_);
+  const Matrix3 I_W = arm_.bodyInertiaW(body_);
+  const Vector3 a = (s.v_WCm_W - v_prev_) / dt;
+  const Vector3 alpha = (s.w_WC_W - w_prev_) / dt;
+  const Isometry3 X_WS = arm_.linkPose(arm_.config().sensor_link);
+  const Vector3 p_S = X_WS.translation();
+  const Vector3 p_C = s.X_WCm.translation();
+  const Vector3 g = fromBt(arm_.physics().world().getGravity());
+
+  // Contact impulses of this substep on the tool's collider. Bullet's normal
+  // points from body B to body A; the impulse acts on A along +n.
+  Vector3 f = Vector3::Zero(), n = Vector3::Zero();
+  contact_points_ = 0;
+  const btCollisionObject* tool = arm_.collider(body_);
+  btCollisionDispatcher& dispatcher = arm_.physics().dispatcher();
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* man = dispatcher.getManifoldByIndexInternal(i);
+    const bool tool_is_a = man->getBody0() == tool;
+    if (!tool_is_a && man->getBody1() != tool) continue;
+    for (int k = 0; k < man->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = man->getContactPoint(k);
+      Vector3 impulse = fromBt(pt.m_normalWorldOnB * pt.m_appliedImpulse +
+                               pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                               pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2);
+      if (!tool_is_a) impulse = -impulse;
+      const Vector3 p = fromBt(tool_is_a ? pt.m_positionWorldOnA : pt.m_positionWorldOnB);
+      if (pt.m_appliedImpulse != 0.0) ++contact_points_;
+      f += impulse / dt;
+      n += (p - p_S).cross(impulse / dt);
+    }
+  }
+  contact_f_W_ = f;
+
+  // External force applied to the tool by a test or a perturbation.
+  const Vector3 fe = arm_.toolExternalForce();
+  const Vector3 pe = arm_.toolExternalPoint();
+  Vector3 F = f + fe + m * (g - a);
+  Vector3 N = n + (pe - p_S).cross(fe) + (p_C - p_S).cross(m * (g - a)) -
+              (I_W * alpha + s.w_WC_W.cross(I_W * s.w_WC_W));
+  const Matrix3 R_SW = X_WS.linear().transpose();
+  true_S_ << R_SW * F, R_SW * N;
+
+  // Device model.
+  if (first_ || config_.lowpass_cutoff_hz <= 0.0) {
+    filtered_S_ = true_S_;
+  } else {
+    const double alpha_lp = 1.0 - std::exp(-2.0 * M_PI * config_.lowpass_cutoff_hz * dt);
+    filtered_S_ += alpha_lp * (true_S_ - filtered_S_);
+  }
+  first_ = false;
+  time_since_sample_s_ += dt;
+  if (time_since_sample_s_ + 1e-12 >= 1.0 / config_.sample_rate_hz) {
+    time_since_sample_s_ = 0.0;
+    for (int i = 0; i < 6; ++i) {
+      double y = filtered_S_(i) + config_.bias(i);
+      if (config_.noise_sigma(i) > 0.0) y += config_.noise_sigma(i) * rng_.normal();
+      if (config_.resolution(i) > 0.0) y = config_.resolution(i) * std::round(y / config_.resolution(i));
+      reading_S_(i) = y;
+    }
+  }
+}
+
+Vector6 compensateToolGravity(const Vector6& reading_S, const Matrix3& R_BS, const Vector3& g_B, double mass_kg,
+                              const Vector3& p_SoCm_S) {
+  const Vector3 f_g_S = mass_kg * (R_BS.transpose() * g_B);
+  Vector6 out = reading_S;
+  out.head<3>() -= f_g_S;
+  out.tail<3>() -= p_SoCm_S.cross(f_g_S);
+  return out;
+}
+
+}  // namespace fitbench::scenes

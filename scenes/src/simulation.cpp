@@ -1,0 +1,82 @@
+#include "fitbench/scenes/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace fitbench::scenes {
+
+double quantizeAngle(double q, double cpr) {
+  if (cpr <= 0.0) return q;
+  const double step = 2.0 * M_PI / cpr;
+  return step * std::round(q / step);
+}
+
+Simulation::Simulation(const SimulationConfig& config) : config_(config) {
+  if (!(config.loop.period_s > 0.0)) throw std::invalid_argument("loop.period_s must be > 0");
+  if (config.loop.substeps < 1) throw std::invalid_argument("loop.substeps must be >= 1");
+  if (config.encoders.counts_per_rev < 0.0) throw std::invalid_argument("encoders.counts_per_rev must be >= 0");
+  world_ = std::make_unique<PhysicsWorld>(config.solver);
+  arm_ = std::make_unique<Arm>(*world_, config.arm);
+  sensor_ = std::make_unique<FtSensor>(*arm_, config.ft);
+
+  controllers::RobotModelOptions mo;
+  mo.sensor_link = config.arm.sensor_link;
+  mo.tool_link = config.arm.tool_link;
+  mo.gravity_B = config.arm.X_WB.linear().transpose() * Vector3(0, 0, -9.81);
+  if (config.payload_known) mo.payload = config.arm.payload;
+  mo.error = config.model_error;
+  model_ = std::make_shared<controllers::RobotModel>(controllers::RobotModel::fromUrdfFile(config.arm.urdf_path, mo));
+  sense_data_ = model_->createData();
+  latencies_us_.reserve(1 << 16);
+}
+
+Simulation::~Simulation() {
+  sensor_.reset();
+  arm_.reset();
+  world_.reset();
+}
+
+controllers::ControllerInput Simulation::sense() {
+  controllers::ControllerInput in;
+  in.t_s = t_s_;
+  in.period_s = config_.loop.period_s;
+  const Vector7 q = arm_->q();
+  for (int i = 0; i < kNumJoints; ++i) in.q_rad(i) = quantizeAngle(q(i), config_.encoders.counts_per_rev);
+  in.F_ext_S = sensor_->reading_S();
+  if (config_.compensate_tool_gravity) {
+    // As on a real robot: orientation from the encoders through the model.
+    model_->compute(in.q_rad, Vector7::Zero(), *sense_data_, controllers::RobotModel::kPoses);
+    in.F_ext_S = compensateToolGravity(in.F_ext_S, sense_data_->X_BS.linear(), model_->options().gravity_B,
+                                       model_->sensedMass_kg(), model_->sensedCom_S());
+  }
+  return in;
+}
+
+void Simulation::start(controllers::Controller& controller) { controller.reset(sense()); }
+
+void Simulation::substep() {
+  const double dt = config_.loop.period_s / config_.loop.substeps;
+  arm_->setTorqueCommand(config_.loop.actuation_delay ? tau_delayed_ : tau_now_);
+  arm_->prepareSubstep(dt);
+  sensor_->beforeSubstep();
+  world_->step(dt);
+  sensor_->afterSubstep(dt);
+}
+
+controllers::UpdateStatus Simulation::cycle(controllers::Controller& controller) {
+  const controllers::ControllerInput in = sense();
+  Vector7 tau = tau_now_;
+  const auto t0 = std::chrono::steady_clock::now();
+  const controllers::UpdateStatus status = controller.update(in, tau);
+  const auto t1 = std::chrono::steady_clock::now();
+  latencies_us_.push_back(std::chrono::duration<float, std::micro>(t1 - t0).count());
+  tau_delayed_ = tau_now_;
+  if (status == controllers::UpdateStatus::kOk) tau_now_ = tau;
+  for (int s = 0; s < config_.loop.substeps; ++s) substep();
+  ++cycles_;
+  t_s_ = cycles_ * config_.loop.period_s;
+  return status;
+}
+
+}  // namespace fitbench::scenes

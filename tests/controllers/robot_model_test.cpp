@@ -1,0 +1,140 @@
+// The KDL robot model against independent computations: numerical
+// differentiation of forward kinematics, and an explicit-inverse Λ.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "fitbench/controllers/robot_model.h"
+#include "test_support.h"
+
+namespace fitbench::controllers {
+namespace {
+
+class RobotModelTest : public ::testing::Test {
+ protected:
+  RobotModel model = RobotModel::fromUrdfFile(testing::pandaUrdf());
+  std::unique_ptr<RobotModelData> d = model.createData();
+  Rng rng{42};
+};
+
+// Twist-like difference of two poses: [Δp; Δθ] with Δθ from the rotation log.
+Vector6 poseDifference(const Isometry3& a, const Isometry3& b) {
+  Vector6 e;
+  e.head<3>() = a.translation() - b.translation();
+  const Eigen::AngleAxisd aa(a.linear() * b.linear().transpose());
+  e.tail<3>() = aa.angle() * aa.axis();
+  return e;
+}
+
+TEST_F(RobotModelTest, MassMatrixIsSymmetricPositiveDefinite) {
+  for (int trial = 0; trial < 20; ++trial) {
+    ASSERT_TRUE(model.compute(testing::randomConfiguration(rng, model.limits()), Vector7::Zero(), *d));
+    EXPECT_LT((d->M - d->M.transpose()).norm(), 1e-12 * d->M.norm());
+    Eigen::SelfAdjointEigenSolver<Matrix7> eig(d->M);
+    EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
+  }
+}
+
+TEST_F(RobotModelTest, JacobianMatchesNumericalDifferentiationOfForwardKinematics) {
+  const double h = 1e-6;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Vector7 q = testing::randomConfiguration(rng, model.limits());
+    ASSERT_TRUE(model.compute(q, Vector7::Zero(), *d));
+    const Jacobian J = d->J;
+    Jacobian J_num;
+    for (int i = 0; i < kNumJoints; ++i) {
+      Vector7 qp = q, qm = q;
+      qp(i) += h;
+      qm(i) -= h;
+      model.compute(qp, Vector7::Zero(), *d);
+      const Isometry3 Xp = d->X_BT;
+      model.compute(qm, Vector7::Zero(), *d);
+      J_num.col(i) = poseDifference(Xp, d->X_BT) / (2 * h);
+    }
+    EXPECT_LT((J - J_num).cwiseAbs().maxCoeff(), 1e-8) << "trial " << trial;
+  }
+}
+
+TEST_F(RobotModelTest, JdotQdotMatchesNumericalDerivativeOfJQdot) {
+  const double h = 1e-6;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Vector7 q = testing::randomConfiguration(rng, model.limits());
+    Vector7 qd;
+    for (int i = 0; i < kNumJoints; ++i) qd(i) = rng.uniform(-1.5, 1.5);
+    ASSERT_TRUE(model.compute(q, qd, *d));
+    const Vector6 analytic = d->Jdot_qdot;
+    model.compute(q + h * qd, qd, *d);
+    const Vector6 vp = d->J * qd;
+    model.compute(q - h * qd, qd, *d);
+    const Vector6 vm = d->J * qd;
+    const Vector6 numeric = (vp - vm) / (2 * h);
+    EXPECT_LT((analytic - numeric).norm(), 1e-6 * std::max(1.0, numeric.norm())) << "trial " << trial;
+  }
+}
+
+TEST_F(RobotModelTest, TaskSpaceInertiaIsSpdAndEqualsExplicitInverse) {
+  for (int trial = 0; trial < 20; ++trial) {
+    ASSERT_TRUE(model.compute(testing::randomConfiguration(rng, model.limits()), Vector7::Zero(), *d));
+    const Matrix6 L = d->Lambda;
+    const Matrix6 L_ref = (d->J * d->M.fullPivLu().inverse() * d->J.transpose()).fullPivLu().inverse();
+    EXPECT_LT((L - L_ref).norm(), 1e-9 * L_ref.norm()) << "trial " << trial;
+    EXPECT_LT((L - L.transpose()).norm(), 1e-9 * L.norm());
+    Eigen::SelfAdjointEigenSolver<Matrix6> eig(0.5 * (L + L.transpose()));
+    EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
+  }
+}
+
+// g(q) = ∂V/∂q for the potential energy V, so dg/dq (the Hessian of V) is symmetric.
+TEST_F(RobotModelTest, GravityTorquesAreAGradientField) {
+  const double h = 1e-6;
+  for (int trial = 0; trial < 5; ++trial) {
+    const Vector7 q = testing::randomConfiguration(rng, model.limits());
+    Matrix7 G;
+    for (int i = 0; i < kNumJoints; ++i) {
+      Vector7 qp = q, qm = q;
+      qp(i) += h;
+      qm(i) -= h;
+      model.compute(qp, Vector7::Zero(), *d);
+      const Vector7 gp = d->g;
+      model.compute(qm, Vector7::Zero(), *d);
+      G.col(i) = (gp - d->g) / (2 * h);
+    }
+    EXPECT_LT((G - G.transpose()).cwiseAbs().maxCoeff(), 1e-6 * G.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST_F(RobotModelTest, ModelErrorScalesInertiaAndPayloadAddsSensedMass) {
+  RobotModelOptions opt;
+  opt.error.mass_scale = 1.2;
+  RobotModel heavy = RobotModel::fromUrdfFile(testing::pandaUrdf(), opt);
+  auto dh = heavy.createData();
+  const Vector7 q = testing::randomConfiguration(rng, model.limits());
+  model.compute(q, Vector7::Zero(), *d);
+  heavy.compute(q, Vector7::Zero(), *dh);
+  EXPECT_LT((dh->M - 1.2 * d->M).norm(), 1e-9 * d->M.norm());
+  EXPECT_LT((dh->g - 1.2 * d->g).norm(), 1e-9 * d->g.norm());
+
+  RobotModelOptions with_payload;
+  with_payload.payload.mass_kg = 0.5;
+  with_payload.payload.p_SoPcm_S = Vector3(0, 0, 0.1);
+  RobotModel loaded = RobotModel::fromUrdfFile(testing::pandaUrdf(), with_payload);
+  EXPECT_NEAR(loaded.sensedMass_kg(), model.sensedMass_kg() + 0.5, 1e-12);
+  const double m0 = model.sensedMass_kg();
+  EXPECT_NEAR(loaded.sensedCom_S().z(), (m0 * model.sensedCom_S().z() + 0.05) / (m0 + 0.5), 1e-12);
+}
+
+TEST(RobotModelErrors, BadUrdfNamesTheFile) {
+  try {
+    RobotModel::fromUrdfFile("/nonexistent/robot.urdf");
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos);
+  }
+  RobotModelOptions opt;
+  opt.tool_link = "no_such_link";
+  EXPECT_THROW(RobotModel::fromUrdfFile(testing::pandaUrdf(), opt), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace fitbench::controllers
