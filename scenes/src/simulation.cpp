@@ -71,8 +71,14 @@ controllers::UpdateStatus Simulation::cycle(controllers::Controller& controller)
   const controllers::UpdateStatus status = controller.update(in, tau);
   const auto t1 = std::chrono::steady_clock::now();
   latencies_us_.push_back(std::chrono::duration<float, std::micro>(t1 - t0).count());
-  tau_delayed_ = tau_now_;
-  if (status == controllers::UpdateStatus::kOk) tau_now_ = tau;
+  // With a delay, cycle k applies the command of cycle k-1; the very first
+  // command also acts in the first cycle, so the arm does not drop at start.
+  if (status == controllers::UpdateStatus::kOk) {
+    tau_delayed_ = cycles_ == 0 ? tau : tau_now_;
+    tau_now_ = tau;
+  } else {
+    tau_delayed_ = tau_now_;
+  }
   for (int s = 0; s < config_.loop.substeps; ++s) substep();
   ++cycles_;
   t_s_ = cycles_ * config_.loop.period_s;

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs whatever Debian 12 packages fitbench needs and are missing, then
+# configures (once) and builds in Release. Idempotent: fast when nothing changed.
+# Usage: tools/setup.sh            (run as root, or with sudo available)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  cmake ninja-build g++ pkg-config
+  libbullet-dev libbullet-extras-dev   # physics, double-precision build (BulletConfig-float64.cmake)
+  libeigen3-dev                        # linear algebra
+  liborocos-kdl-dev libkdl-parser-dev  # robot dynamics for the controllers
+  liburdfdom-dev liburdfdom-headers-dev
+  libfcl-dev libassimp-dev             # distance queries, mesh I/O
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libyaml-cpp-dev libcli11-dev libsqlite3-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "fitbench setup: installing ${missing[*]}" >&2
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "fitbench setup: need root (or sudo) to install packages" >&2; exit 1; }
+    SUDO=sudo
+  fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+build_dir=${FITBENCH_BUILD_DIR:-build}
+if [ ! -f "$build_dir/build.ninja" ]; then
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$build_dir" -- -j"$(nproc)" >&2

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Set-up and tests: install what is missing, build in Release, run every test with CTest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/setup.sh
+cd "${FITBENCH_BUILD_DIR:-build}"
+ctest --output-on-failure -j"$(nproc)" "$@"
