@@ -43,6 +43,25 @@ BENCHMARK_F(ModelFixture, AllModelQuantities)(benchmark::State& state) {
   }
 }
 
+// M + J + Λ: the quantities DW-DOB's nominal model needs each cycle.
+BENCHMARK_F(ModelFixture, MassJacobianLambda)(benchmark::State& state) {
+  std::size_t k = 0;
+  for (auto _ : state) {
+    model->compute(qs[k % qs.size()], qds[k % qs.size()], *data, controllers::RobotModel::kLambda);
+    benchmark::DoNotOptimize(data->Lambda.data());
+    ++k;
+  }
+}
+
+BENCHMARK_F(ModelFixture, JdotQdotOnly)(benchmark::State& state) {
+  std::size_t k = 0;
+  for (auto _ : state) {
+    model->compute(qs[k % qs.size()], qds[k % qs.size()], *data, controllers::RobotModel::kJdotQdot);
+    benchmark::DoNotOptimize(data->Jdot_qdot.data());
+    ++k;
+  }
+}
+
 BENCHMARK_F(ModelFixture, TaskSpaceInertiaOnly)(benchmark::State& state) {
   model->compute(qs[0], qds[0], *data);
   for (auto _ : state) {

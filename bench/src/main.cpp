@@ -9,6 +9,7 @@
 #include <string>
 
 #include "fitbench/controllers/controller.h"
+#include "fitbench/meshes/iso286.h"
 #include "fitbench/scenes/simulation.h"
 
 namespace {
@@ -62,6 +63,40 @@ int runDemo(const std::string& controller_name, double duration_s, int substeps,
   return 0;
 }
 
+// Shortest text for a number: 20, 6.5, -13 (and never "-0").
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x + 0.0);
+  return buf;
+}
+
+int printFit(const std::string& designation, double nominal_mm, bool json) {
+  meshes::Fit f;
+  try {
+    f = meshes::evaluateFit(designation, nominal_mm);
+  } catch (const meshes::FitError& e) {
+    throw UsageError(e.what());
+  }
+  if (json) {
+    std::printf(
+        "{\"designation\": \"%s\", \"nominal_mm\": %s, \"hole_um\": {\"lower\": %s, \"upper\": %s}, "
+        "\"shaft_um\": {\"lower\": %s, \"upper\": %s}, \"clearance_um\": {\"min\": %s, \"max\": %s}, "
+        "\"kind\": \"%s\"}\n",
+        f.designation.c_str(), num(f.nominal_mm).c_str(), num(f.hole_um.lower_um).c_str(),
+        num(f.hole_um.upper_um).c_str(), num(f.shaft_um.lower_um).c_str(), num(f.shaft_um.upper_um).c_str(),
+        num(f.min_clearance_um).c_str(), num(f.max_clearance_um).c_str(), meshes::toString(f.kind));
+    return 0;
+  }
+  std::printf("%s at %s mm (ISO 286)\n", f.designation.c_str(), num(f.nominal_mm).c_str());
+  std::printf("  hole  %-5s %8s .. %8s um\n", f.hole.str().c_str(), num(f.hole_um.lower_um).c_str(),
+              num(f.hole_um.upper_um).c_str());
+  std::printf("  shaft %-5s %8s .. %8s um\n", f.shaft.str().c_str(), num(f.shaft_um.lower_um).c_str(),
+              num(f.shaft_um.upper_um).c_str());
+  std::printf("  clearance   %8s .. %8s um (%s fit; negative = interference)\n", num(f.min_clearance_um).c_str(),
+              num(f.max_clearance_um).c_str(), meshes::toString(f.kind));
+  return 0;
+}
+
 int listControllers() {
   const auto& reg = controllers::ControllerRegistry::instance();
   for (const auto& name : reg.names()) {
@@ -97,6 +132,14 @@ int main(int argc, char** argv) {
 
   auto* ctrls = app.add_subcommand("controllers", "List the registered controllers and their parameters");
 
+  auto* fit = app.add_subcommand("fit", "Limit deviations and clearance of an ISO 286 fit, e.g. `fitbench fit H7/h6 20`");
+  std::string designation;
+  double nominal_mm = 0.0;
+  bool fit_json = false;
+  fit->add_option("DESIGNATION", designation, "hole/shaft tolerance classes, e.g. H7/h6, H7/p6, G7/h6")->required();
+  fit->add_option("NOMINAL_MM", nominal_mm, "nominal size in mm (1 to 500)")->required();
+  fit->add_flag("--json", fit_json, "print exactly one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -105,6 +148,7 @@ int main(int argc, char** argv) {
   try {
     if (*demo) return runDemo(controller, duration, substeps, urdf, !no_friction);
     if (*ctrls) return listControllers();
+    if (*fit) return printFit(designation, nominal_mm, fit_json);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "fitbench: %s\n", e.what());
     return 2;
