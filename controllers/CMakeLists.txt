@@ -4,7 +4,8 @@ add_library(fitbench_controllers
   src/robot_model.cpp
   src/params.cpp
   src/registry.cpp
-  src/joint_controllers.cpp)
+  src/joint_controllers.cpp
+  src/zero_wrench.cpp)
 add_library(fitbench::controllers ALIAS fitbench_controllers)
 target_include_directories(fitbench_controllers PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

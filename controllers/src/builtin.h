@@ -7,6 +7,7 @@ namespace fitbench::controllers::builtin {
 
 ControllerInfo gravityCompensationInfo();
 ControllerInfo jointPdHoldInfo();
+std::vector<ControllerInfo> zeroWrenchInfos();  // pd_l, pd_h, cwdob, dwdob
 
 // Shared validation helpers for factories.
 Vector7 vector7(const Params& p, const std::string& key, const Vector7& fallback, bool non_negative);

@@ -7,6 +7,7 @@ namespace fitbench::controllers {
 ControllerRegistry::ControllerRegistry() {
   add(builtin::gravityCompensationInfo());
   add(builtin::jointPdHoldInfo());
+  for (auto& info : builtin::zeroWrenchInfos()) add(std::move(info));
 }
 
 ControllerRegistry& ControllerRegistry::instance() {

@@ -30,12 +30,23 @@ struct ControllerInput {
 
 enum class UpdateStatus { kOk = 0, kModelFailure, kNonFinite };
 
+// What a task-space controller exposes after each update, for traces and metrics
+// (task frame K; see zero_wrench.h). Joint-space controllers expose none.
+struct Diagnostics {
+  Vector6 F_ext_K = Vector6::Zero();   // measured wrench on the robot
+  Vector6 F_cmd_K = Vector6::Zero();   // applied task wrench F_c'
+  Vector6 d_hat_K = Vector6::Zero();   // observer estimate
+  Vector6 xdot_K = Vector6::Zero();    // task velocity estimate
+  double port_power_W = 0.0, port_energy_J = 0.0, storage_J = 0.0, passivity_residual_J = 0.0;
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
   virtual void reset(const ControllerInput& first) = 0;
   // Writes the commanded joint torques. Must not allocate, lock or throw.
   virtual UpdateStatus update(const ControllerInput& in, Vector7& tau_Nm) noexcept = 0;
+  virtual const Diagnostics* diagnostics() const { return nullptr; }
 };
 
 struct ParamInfo {

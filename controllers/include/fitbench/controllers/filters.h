@@ -3,11 +3,15 @@
 //   LowPass          Q(s) = ω / (s + ω)
 //   Differentiator   H(s) = ω s / (s + ω)   (a filtered derivative)
 //
-// Discretisation: Tustin (bilinear) with pre-warping at the cutoff, i.e.
-// s -> (ω / tan(ωT/2)) (z - 1)/(z + 1). Why: it keeps the DC gain of Q exactly 1,
-// makes H exact on ramps in steady state (a constant velocity is read exactly,
-// which a zero-order-hold discretisation of H misses by ωT/2 ≈ 31 % at 100 Hz and
-// 1 kHz), and matches magnitude and phase exactly at the cutoff frequency.
+// Discretisation: Tustin (bilinear), s -> (2/T)(z - 1)/(z + 1), without
+// pre-warping. Why: the DC gain of Q is exactly 1; a ramp (constant velocity) is
+// differentiated exactly in steady state (a zero-order-hold H misreads it by ωT/2,
+// 31 % at 100 Hz and 1 kHz; pre-warping by 1 − (ωT/2)/tan(ωT/2), 1.1 %); and a
+// cascade of differentiators equals the same discrete s_d² times the cascade of
+// their low-passes, so DW-DOB's L(s) on the wrench paths matches its acceleration
+// path exactly. The price is frequency warping: the discrete filter at ω behaves as
+// the continuous one at (2/T) tan(ωT/2), so a 100 Hz cutoff lands at 96.9 Hz and a
+// 15 Hz cutoff at 14.99 Hz (1 kHz).
 // Each filter is a pair of coefficients plus one state per channel; step() does
 // not allocate.
 #pragma once
@@ -36,13 +40,13 @@ inline void checkCutoff(double cutoff_hz, double period_s, const std::string& fi
 
 inline FirstOrderCoefficients lowPassCoefficients(double cutoff_hz, double period_s) {
   const double w = 2.0 * M_PI * cutoff_hz;
-  const double k = w / std::tan(w * period_s / 2.0);  // pre-warped 2/T
+  const double k = 2.0 / period_s;
   return {w / (k + w), w / (k + w), (w - k) / (k + w)};
 }
 
 inline FirstOrderCoefficients differentiatorCoefficients(double cutoff_hz, double period_s) {
   const double w = 2.0 * M_PI * cutoff_hz;
-  const double k = w / std::tan(w * period_s / 2.0);
+  const double k = 2.0 / period_s;
   return {w * k / (k + w), -w * k / (k + w), (w - k) / (k + w)};
 }
 
