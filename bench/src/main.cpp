@@ -29,8 +29,35 @@ double percentile(std::vector<float> v, double p) {
 
 std::string defaultUrdf() { return std::string(FITBENCH_DATA_DIR) + "/scenes/robots/panda_ft.urdf"; }
 
-int runDemo(const std::string& controller_name, double duration_s, int substeps, const std::string& urdf,
-            bool friction) {
+// "key=v1,v2,..." or "key=text" into Params.
+controllers::Params parseParams(const std::vector<std::string>& items) {
+  controllers::Params p;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--param '" + item + "': expected KEY=VALUE");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    std::vector<double> numbers;
+    bool numeric = !value.empty();
+    std::size_t start = 0;
+    while (numeric && start <= value.size()) {
+      const std::size_t end = std::min(value.find(',', start), value.size());
+      const std::string tok = value.substr(start, end - start);
+      char* stop = nullptr;
+      const double x = std::strtod(tok.c_str(), &stop);
+      if (tok.empty() || *stop != '\0') numeric = false;
+      numbers.push_back(x);
+      start = end + 1;
+    }
+    if (numeric)
+      p.set(key, numbers);
+    else
+      p.setString(key, value);
+  }
+  return p;
+}
+
+int runDemo(const std::string& controller_name, const controllers::Params& params, double duration_s, int substeps,
+            const std::string& urdf, bool friction) {
   scenes::SimulationConfig cfg;
   cfg.arm.urdf_path = urdf;
   cfg.arm.friction.enabled = friction;
@@ -38,23 +65,26 @@ int runDemo(const std::string& controller_name, double duration_s, int substeps,
   scenes::Simulation sim(cfg);
   std::unique_ptr<controllers::Controller> ctrl;
   try {
-    ctrl = controllers::ControllerRegistry::instance().create(controller_name, {}, sim.controllerModel(),
+    ctrl = controllers::ControllerRegistry::instance().create(controller_name, params, sim.controllerModel(),
                                                               cfg.loop.period_s);
   } catch (const controllers::ConfigError& e) {
     throw UsageError(e.what());
   }
-  const Eigen::Vector3d p0 = sim.arm().linkPose(cfg.arm.tool_link).translation();
+  const Eigen::Isometry3d X0 = sim.arm().linkPose(cfg.arm.tool_link);
+  const Eigen::Vector3d p0 = X0.translation();
   sim.start(*ctrl);
   const long n = static_cast<long>(duration_s / cfg.loop.period_s + 0.5);
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < n; ++k)
     if (sim.cycle(*ctrl) != controllers::UpdateStatus::kOk) throw std::runtime_error("controller update failed");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const Eigen::Vector3d p1 = sim.arm().linkPose(cfg.arm.tool_link).translation();
+  const Eigen::Isometry3d X1 = sim.arm().linkPose(cfg.arm.tool_link);
+  const Eigen::Vector3d p1 = X1.translation();
   const auto& lat = sim.updateLatencies_us();
   std::printf("demo: %s, arm in free space, %.1f s at 1 kHz, %d physics substeps per cycle\n",
               controller_name.c_str(), sim.time_s(), substeps);
-  std::printf("  tool drift            %.3e m\n", (p1 - p0).norm());
+  std::printf("  tool drift            %.3e m, %.3e rad\n", (p1 - p0).norm(),
+              Eigen::AngleAxisd(X1.linear() * X0.linear().transpose()).angle());
   std::printf("  F/T reading (comp.)   |F| = %.3e N\n", sim.sense().F_ext_S.head<3>().norm());
   std::printf("  wall time             %.3f s, real-time factor %.1f\n", wall, sim.time_s() / wall);
   std::printf("  update latency        p50 %.2f us, p99 %.2f us, max %.2f us, over 1 ms: %ld\n",
@@ -129,6 +159,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   demo->add_option("--urdf", urdf, "robot description")->check(CLI::ExistingFile)->capture_default_str();
   demo->add_flag("--no-friction", no_friction, "turn joint friction off");
+  std::vector<std::string> demo_params;
+  demo->add_option("--param", demo_params, "controller parameter KEY=VALUE[,VALUE...] (repeatable)");
 
   auto* ctrls = app.add_subcommand("controllers", "List the registered controllers and their parameters");
 
@@ -146,7 +178,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (*demo) return runDemo(controller, duration, substeps, urdf, !no_friction);
+    if (*demo) return runDemo(controller, parseParams(demo_params), duration, substeps, urdf, !no_friction);
     if (*ctrls) return listControllers();
     if (*fit) return printFit(designation, nominal_mm, fit_json);
   } catch (const UsageError& e) {

@@ -53,7 +53,13 @@ controllers::ControllerInput Simulation::sense() {
   return in;
 }
 
-void Simulation::start(controllers::Controller& controller) { controller.reset(sense()); }
+void Simulation::start(controllers::Controller& controller) {
+  // The sensor has no sample before the first physics step: take one at rest so
+  // the controller does not start from a reading of zero (which, compensated, would
+  // look like an external wrench of minus the tool's weight).
+  if (cycles_ == 0) sensor_->primeAtRest(config_.loop.period_s / config_.loop.substeps);
+  controller.reset(sense());
+}
 
 void Simulation::substep() {
   const double dt = config_.loop.period_s / config_.loop.substeps;

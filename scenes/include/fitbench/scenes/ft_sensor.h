@@ -38,6 +38,11 @@ class FtSensor {
   // (computes the transmitted wrench from the impulses of that substep).
   void beforeSubstep();
   void afterSubstep(double dt_s);
+  // One sample of the current state with zero acceleration (before the first step).
+  void primeAtRest(double dt_s) {
+    beforeSubstep();
+    afterSubstep(dt_s);
+  }
   // The true transmitted wrench of the last substep, in S.
   const Vector6& trueWrench_S() const { return true_S_; }
   // The device output (what the robot reads), in S.
