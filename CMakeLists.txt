@@ -23,6 +23,7 @@ endif()
 set(FITBENCH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 enable_testing()
+add_subdirectory(common)
 add_subdirectory(controllers)
 add_subdirectory(meshes)
 add_subdirectory(scenes)

@@ -10,5 +10,5 @@ add_library(fitbench::controllers ALIAS fitbench_controllers)
 target_include_directories(fitbench_controllers PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(fitbench_controllers
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen fitbench::common
   PRIVATE fitbench::kdl fitbench::urdfdom fitbench_warnings)

@@ -1,7 +1,11 @@
 # fitbench::meshes — ISO 286 fits, parametric parts, mesh I/O, clearance checks.
 add_library(fitbench_meshes
-  src/iso286.cpp)
+  src/iso286.cpp
+  src/mesh.cpp
+  src/profile.cpp
+  src/parts.cpp
+  src/mesh_io.cpp)
 add_library(fitbench::meshes ALIAS fitbench_meshes)
 target_include_directories(fitbench_meshes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(fitbench_meshes PUBLIC Eigen3::Eigen PRIVATE fitbench_warnings)
+target_link_libraries(fitbench_meshes PUBLIC Eigen3::Eigen fitbench::common PRIVATE assimp::assimp fitbench_warnings)

@@ -2,7 +2,7 @@
 // Run: build/fitbench_microbench --benchmark_repetitions=9 --benchmark_format=json
 #include <benchmark/benchmark.h>
 
-#include "fitbench/controllers/random.h"
+#include "fitbench/common/random.h"
 #include "fitbench/controllers/robot_model.h"
 #include "fitbench/scenes/simulation.h"
 

@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <urdf_parser/urdf_parser.h>
 
-#include "fitbench/controllers/random.h"
+#include "fitbench/common/random.h"
 
 namespace fitbench::controllers {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "fitbench/controllers/random.h"
+#include "fitbench/common/random.h"
 #include "fitbench/controllers/robot_model.h"
 
 namespace fitbench::testing {

@@ -15,7 +15,7 @@
 // seeded) -> quantised to resolution. The output is in frame S, [N,N,N,Nm,Nm,Nm].
 #pragma once
 
-#include "fitbench/controllers/random.h"
+#include "fitbench/common/random.h"
 #include "fitbench/scenes/arm.h"
 
 namespace fitbench::scenes {

@@ -1,0 +1,108 @@
+// Tolerance-graded parts with exact geometry for contact and a mesh for display,
+// export and FCL.
+//
+// Part frames: a peg's frame P has its origin at the centre of the tip face and z
+// along the peg towards its top (material in 0 <= z <= length). A block's frame H
+// has its origin at the centre of the hole's entry on the top face and z out of
+// the block (material below z = 0, hole down to z = -depth). A peg is fully
+// inserted when its tip reaches z_H = -depth.
+//
+// Exact geometry: signedDistance() is negative inside material and its gradient
+// is the outward normal. It is exact for round parts everywhere and for square
+// parts wherever one face is closest; above a hole's entry, where the block has no
+// material, it is a lower bound of the distance to the rim (never reports a
+// contact that is not there). surfaceSamples() gives points with outward normals
+// on every face, rim and edge at a stated spacing.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fitbench/common/random.h"
+#include "fitbench/meshes/iso286.h"
+#include "fitbench/meshes/mesh.h"
+
+#include <Eigen/Geometry>
+
+namespace fitbench::meshes {
+
+struct SurfacePoint {
+  Vector3 p;  // [m] in the part frame
+  Vector3 n;  // outward unit normal
+};
+
+class Part {
+ public:
+  virtual ~Part() = default;
+  virtual std::string kind() const = 0;
+  virtual double signedDistance(const Vector3& p, Vector3* gradient = nullptr) const = 0;
+  virtual TriangleMesh mesh() const = 0;
+  // Points on the surface, at most `spacing_m` apart along every rim and face.
+  virtual std::vector<SurfacePoint> surfaceSamples(double spacing_m) const = 0;
+  // Largest distance between the mesh and the exact surface.
+  virtual double tessellationError_m() const = 0;
+  // Axis-aligned bounds of the material in the part frame.
+  virtual Eigen::AlignedBox3d bounds() const = 0;
+};
+
+// Where inside its tolerance zone a realized dimension lies.
+enum class Realization { kMaxMaterial, kMid, kMinMaterial, kSampled };
+Realization parseRealization(const std::string& text);  // throws FitError naming the value
+const char* toString(Realization r);
+
+// Realized size in metres of a feature of nominal size nominal_mm with limit
+// deviations dev (µm). Max material: the largest shaft, the smallest hole.
+double realizeSize_m(double nominal_mm, const Deviations& dev, bool is_hole, Realization r, Rng& rng);
+
+enum class PairShape { kRound, kSquare };
+PairShape parsePairShape(const std::string& text);
+
+struct PegGeometry {
+  double size_m;      // diameter (round) or side (square)
+  double length_m;
+  double chamfer_m;   // 45° tip chamfer
+};
+struct HoleGeometry {
+  double size_m;       // bore diameter or square side
+  double depth_m;
+  double chamfer_m;    // 45° entry chamfer
+  double block_width_m, block_height_m;
+};
+
+std::unique_ptr<Part> makePeg(PairShape shape, const PegGeometry& g, int segments);
+std::unique_ptr<Part> makeHoleBlock(PairShape shape, const HoleGeometry& g, int segments);
+
+// Segments per circle so that the chord sagitta R (1 - cos(π/N)) stays below
+// tolerance_m; a multiple of 8 so the block's square outline meets the circle's
+// vertices at 45°.
+int segmentsFor(double radius_m, double tolerance_m);
+
+// A mating peg and block realized from an ISO 286 fit.
+struct PartPairSpec {
+  PairShape shape = PairShape::kRound;
+  std::string fit = "H7/h6";
+  double nominal_mm = 20.0;
+  Realization realization = Realization::kMid;
+  std::uint64_t seed = 0;              // for kSampled
+  double peg_length_m = 0.040;
+  double hole_depth_m = 0.025;
+  double peg_chamfer_m = 0.0005;
+  double hole_chamfer_m = 0.0005;
+  double block_width_m = 0.060;
+  double block_height_m = 0.035;
+  double tessellation_tolerance_m = 0.5e-6;
+};
+
+struct PartPair {
+  PartPairSpec spec;
+  Fit fit;
+  PegGeometry peg_geometry;
+  HoleGeometry hole_geometry;
+  double radial_clearance_m;  // (hole − peg)/2; negative: interference
+  std::unique_ptr<Part> peg, block;
+};
+
+PartPair makePartPair(const PartPairSpec& spec);  // throws FitError / std::invalid_argument naming the field
+
+}  // namespace fitbench::meshes
