@@ -1,6 +1,8 @@
 // fitbench: the command-line entry point. Exit codes: 0 success, 1 runtime
 // failure, 2 usage error (bad option, file or value).
 #include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +12,8 @@
 
 #include "fitbench/controllers/controller.h"
 #include "fitbench/meshes/iso286.h"
+#include "fitbench/meshes/mesh_io.h"
+#include "fitbench/meshes/part.h"
 #include "fitbench/scenes/simulation.h"
 
 namespace {
@@ -96,7 +100,7 @@ int runDemo(const std::string& controller_name, const controllers::Params& param
 // Shortest text for a number: 20, 6.5, -13 (and never "-0").
 std::string num(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x + 0.0);
+  std::snprintf(buf, sizeof buf, "%.12g", x + 0.0);
   return buf;
 }
 
@@ -124,6 +128,57 @@ int printFit(const std::string& designation, double nominal_mm, bool json) {
               num(f.shaft_um.upper_um).c_str());
   std::printf("  clearance   %8s .. %8s um (%s fit; negative = interference)\n", num(f.min_clearance_um).c_str(),
               num(f.max_clearance_um).c_str(), meshes::toString(f.kind));
+  return 0;
+}
+
+int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, const std::vector<std::string>& formats) {
+  meshes::PartPair pp;
+  try {
+    pp = meshes::makePartPair(spec);
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+  for (const auto& f : formats)
+    if (f != "stl" && f != "obj" && f != "glb")
+      throw UsageError("--format: unknown mesh format '" + f + "' (expected stl, obj or glb)");
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create directory: " + ec.message());
+  struct Fmt {
+    const char* name;
+    const char* assimp_id;
+    const char* ext;
+  };
+  const Fmt known[] = {{"stl", "stlb", ".stl"}, {"obj", "obj", ".obj"}, {"glb", "glb2", ".glb"}};
+  std::string files;
+  for (const auto& f : formats) {
+    const Fmt* fmt = nullptr;
+    for (const auto& k : known)
+      if (f == k.name) fmt = &k;
+    for (const auto& [name, part] : {std::pair{"peg", pp.peg.get()}, std::pair{"block", pp.block.get()}}) {
+      const std::string file = std::string(name) + fmt->ext;
+      meshes::exportMesh(part->mesh(), (std::filesystem::path(out_dir) / file).string(), fmt->assimp_id, name);
+      files += std::string(files.empty() ? "" : ", ") + "\"" + file + "\"";
+    }
+  }
+  const std::string manifest = (std::filesystem::path(out_dir) / "manifest.json").string();
+  std::ofstream m(manifest);
+  if (!m) throw std::runtime_error(manifest + ": cannot write");
+  const auto& pg = pp.peg_geometry;
+  const auto& hg = pp.hole_geometry;
+  m << "{\"units\": \"m\", \"shape\": \"" << (spec.shape == meshes::PairShape::kRound ? "round" : "square")
+    << "\", \"fit\": \"" << spec.fit << "\", \"nominal_mm\": " << num(spec.nominal_mm) << ", \"realization\": \""
+    << meshes::toString(spec.realization) << "\", \"seed\": " << spec.seed << ",\n"
+    << " \"peg\": {\"size_m\": " << num(pg.size_m) << ", \"length_m\": " << num(pg.length_m)
+    << ", \"chamfer_m\": " << num(pg.chamfer_m) << ", \"triangles\": " << pp.peg->mesh().triangles.size() << "},\n"
+    << " \"block\": {\"hole_size_m\": " << num(hg.size_m) << ", \"depth_m\": " << num(hg.depth_m)
+    << ", \"chamfer_m\": " << num(hg.chamfer_m) << ", \"width_m\": " << num(hg.block_width_m)
+    << ", \"height_m\": " << num(hg.block_height_m) << ", \"triangles\": " << pp.block->mesh().triangles.size()
+    << "},\n"
+    << " \"radial_clearance_m\": " << num(pp.radial_clearance_m)
+    << ", \"tessellation_error_m\": " << num(std::max(pp.peg->tessellationError_m(), pp.block->tessellationError_m()))
+    << ", \"files\": [" << files << "]}\n";
+  std::printf("wrote %s and %s\n", files.c_str(), manifest.c_str());
   return 0;
 }
 
@@ -172,6 +227,20 @@ int main(int argc, char** argv) {
   fit->add_option("NOMINAL_MM", nominal_mm, "nominal size in mm (1 to 500)")->required();
   fit->add_flag("--json", fit_json, "print exactly one JSON object");
 
+  auto* mesh = app.add_subcommand("mesh", "Write a graded peg and block as meshes (metres) with a JSON manifest");
+  std::string mesh_out;
+  meshes::PartPairSpec mesh_spec;
+  std::string mesh_shape = "round", mesh_realization = "mid";
+  std::vector<std::string> mesh_formats = {"stl", "obj", "glb"};
+  mesh->add_option("--out", mesh_out, "output directory")->required();
+  mesh->add_option("--fit", mesh_spec.fit, "ISO 286 fit")->capture_default_str();
+  mesh->add_option("--diameter", mesh_spec.nominal_mm, "nominal size in mm (diameter or side)")->capture_default_str();
+  mesh->add_option("--shape", mesh_shape, "round or square")->capture_default_str();
+  mesh->add_option("--realization", mesh_realization, "max_material, mid, min_material or sampled")
+      ->capture_default_str();
+  mesh->add_option("--seed", mesh_spec.seed, "seed for --realization sampled")->capture_default_str();
+  mesh->add_option("--format", mesh_formats, "stl, obj, glb (repeatable)")->delimiter(',');
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -181,6 +250,15 @@ int main(int argc, char** argv) {
     if (*demo) return runDemo(controller, parseParams(demo_params), duration, substeps, urdf, !no_friction);
     if (*ctrls) return listControllers();
     if (*fit) return printFit(designation, nominal_mm, fit_json);
+    if (*mesh) {
+      try {
+        mesh_spec.shape = meshes::parsePairShape(mesh_shape);
+        mesh_spec.realization = meshes::parseRealization(mesh_realization);
+      } catch (const meshes::FitError& e) {
+        throw UsageError(e.what());
+      }
+      return writeMeshes(mesh_out, mesh_spec, mesh_formats);
+    }
   } catch (const UsageError& e) {
     std::fprintf(stderr, "fitbench: %s\n", e.what());
     return 2;
