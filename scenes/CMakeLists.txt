@@ -3,7 +3,11 @@ add_library(fitbench_scenes
   src/physics_world.cpp
   src/arm.cpp
   src/ft_sensor.cpp
-  src/simulation.cpp)
+  src/simulation.cpp
+  src/graded_contact.cpp
+  src/ik.cpp
+  src/peg_in_hole.cpp
+  src/scripted.cpp)
 add_library(fitbench::scenes ALIAS fitbench_scenes)
 target_include_directories(fitbench_scenes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

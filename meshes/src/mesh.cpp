@@ -12,6 +12,18 @@ double TriangleMesh::volume() const {
   return v;
 }
 
+Vector3 TriangleMesh::centroid() const {
+  double v = 0.0;
+  Vector3 c = Vector3::Zero();
+  for (const auto& t : triangles) {
+    const Vector3 &a = vertices[t[0]], &b = vertices[t[1]], &d = vertices[t[2]];
+    const double vi = a.dot(b.cross(d)) / 6.0;  // tetrahedron with the origin
+    v += vi;
+    c += vi * (a + b + d) / 4.0;
+  }
+  return v != 0.0 ? Vector3(c / v) : Vector3::Zero();
+}
+
 bool TriangleMesh::isWatertight() const {
   std::map<std::pair<int, int>, int> directed;
   for (const auto& t : triangles)

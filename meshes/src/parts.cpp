@@ -17,6 +17,7 @@ constexpr double kFar = 10.0;  // [m] extent of virtual profile edges
 struct Ring {
   bool square = false;
   double u = 0.0, z = 0.0;
+  bool concave = false;  // a concave edge (material angle over 180°)
   Vector3 at(double theta) const {
     const double c = std::cos(theta), s = std::sin(theta);
     const double r = square ? u / std::max(std::abs(c), std::abs(s)) : u;
@@ -30,6 +31,8 @@ struct Ring {
 struct RingStack {
   Vector3 first_cap, last_cap;
   std::vector<Ring> rings;
+  // Per face: [0] the first cap, [i] the band from ring i-1 to ring i, [n] the last cap.
+  std::vector<bool> face_concave;
   int segments = 8;
   double angle_offset = 0.0;
 
@@ -61,55 +64,45 @@ struct RingStack {
   // Points on the exact surface: around every ring and across every band and cap,
   // at most `spacing` apart (bands are ruled surfaces between two rings).
   template <class Normal>
-  std::vector<SurfacePoint> samples(double spacing, const Normal& normal) const {
-    if (!(spacing > 0.0)) throw std::invalid_argument("surface sample spacing must be > 0");
+  std::vector<SurfacePoint> samples(double around, double along, const Normal& normal) const {
+    if (!(around > 0.0) || !(along > 0.0)) throw std::invalid_argument("surface sample spacing must be > 0");
     std::vector<SurfacePoint> out;
-    auto band = [&](auto&& point_at, double length, double perimeter, bool include_start) {
-      const int n_t = std::max(1, static_cast<int>(std::ceil(length / spacing)));
-      const int n_s = std::max(4, static_cast<int>(std::ceil(perimeter / spacing)));
-      for (int it = include_start ? 0 : 1; it <= n_t; ++it) {
+    bool concave_now = false;
+    auto add = [&](const Vector3& p) { out.push_back({p, normal(p), concave_now}); };
+    auto faceConcave = [&](std::size_t f) { return f < face_concave.size() && face_concave[f]; };
+    auto count = [](double length, double spacing, int minimum) {
+      return std::max(minimum, static_cast<int>(std::ceil(length / spacing - 1e-9)));
+    };
+    // A cap: a disc (or square) from its centre to a ring; t = 0 is the centre.
+    auto cap = [&](const Vector3& centre, const Ring& r, bool with_rim, bool with_centre) {
+      const int n_t = count(r.u, around, 1);
+      const int n_s = count(r.perimeter(), around, 4);
+      for (int it = with_centre ? 0 : 1; it <= (with_rim ? n_t : n_t - 1); ++it) {
         const double t = static_cast<double>(it) / n_t;
-        const int n_here = std::max(1, static_cast<int>(std::ceil(n_s * t)));
-        for (int is = 0; is < n_here; ++is) {
-          const Vector3 p = point_at(angle_offset + 2.0 * M_PI * is / n_here, t);
-          out.push_back({p, normal(p)});
-        }
+        concave_now = it == n_t ? r.concave : faceConcave(&r == &rings.front() ? 0 : rings.size());
+        const int n_here = it == 0 ? 1 : std::max(4, static_cast<int>(std::ceil(n_s * t)));
+        for (int is = 0; is < n_here; ++is) add(centre + t * (r.at(angle_offset + 2.0 * M_PI * is / n_here) - centre));
       }
     };
-    auto fan = [&](const Vector3& centre, const Ring& r, bool centre_first) {
-      band([&](double th, double t) { return Vector3(centre + (centre_first ? t : 1 - t) * (r.at(th) - centre)); },
-           r.u, r.perimeter(), centre_first);
-    };
-    fan(first_cap, rings.front(), true);
+    cap(first_cap, rings.front(), true, true);
     for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
       const Ring& a = rings[i];
       const Ring& b = rings[i + 1];
       const double len = std::max((b.at(0) - a.at(0)).norm(), (b.at(M_PI / 4) - a.at(M_PI / 4)).norm());
-      const double per = std::max(a.perimeter(), b.perimeter());
+      const bool horizontal = std::abs(a.z - b.z) < 1e-12;  // a flat annulus: sample it as a cap face
+      const int n_t = count(len, horizontal ? around : along, 1);
+      const int n_s = count(std::max(a.perimeter(), b.perimeter()), around, 4);
       // Rings are included once: at t = 1 of the band below them.
-      const int n_t = std::max(1, static_cast<int>(std::ceil(len / spacing)));
-      const int n_s = std::max(4, static_cast<int>(std::ceil(per / spacing)));
       for (int it = 1; it <= n_t; ++it) {
         const double t = static_cast<double>(it) / n_t;
+        concave_now = it == n_t ? b.concave : faceConcave(i + 1);
         for (int is = 0; is < n_s; ++is) {
           const double th = angle_offset + 2.0 * M_PI * is / n_s;
-          const Vector3 p = a.at(th) + t * (b.at(th) - a.at(th));
-          out.push_back({p, normal(p)});
+          add(a.at(th) + t * (b.at(th) - a.at(th)));
         }
       }
     }
-    // Last cap, without its rim (already sampled) but with its centre.
-    const Ring& r = rings.back();
-    const int n_t = std::max(1, static_cast<int>(std::ceil(r.u / spacing)));
-    const int n_s = std::max(4, static_cast<int>(std::ceil(r.perimeter() / spacing)));
-    for (int it = 0; it < n_t; ++it) {
-      const double t = static_cast<double>(it) / n_t;
-      const int n_here = std::max(1, static_cast<int>(std::ceil(n_s * t)));
-      for (int is = 0; is < n_here; ++is) {
-        const Vector3 p = last_cap + t * (r.at(angle_offset + 2.0 * M_PI * is / n_here) - last_cap);
-        out.push_back({p, normal(p)});
-      }
-    }
+    cap(last_cap, rings.back(), false, true);
     return out;
   }
 
@@ -123,7 +116,7 @@ struct RingStack {
 
 // Round solid: a profile revolved about z.
 double revolvedDistance(const Profile& prof, const Vector3& p, Vector3* g) {
-  const double r = std::hypot(p.x(), p.y());
+  const double r = std::sqrt(p.x() * p.x() + p.y() * p.y());
   Vector2 g2;
   const double d = prof.signedDistance(Vector2(r, p.z()), g ? &g2 : nullptr);
   if (g) {
@@ -179,8 +172,8 @@ class Peg final : public Part {
     return square_ ? squareDistance(profile_, p, g) : revolvedDistance(profile_, p, g);
   }
   TriangleMesh mesh() const override { return stack_.mesh(); }
-  std::vector<SurfacePoint> surfaceSamples(double spacing) const override {
-    return stack_.samples(spacing, [this](const Vector3& p) {
+  std::vector<SurfacePoint> surfaceSamples(double around, double along) const override {
+    return stack_.samples(around, along, [this](const Vector3& p) {
       Vector3 n;
       signedDistance(p, &n);
       return n;
@@ -206,11 +199,14 @@ class HoleBlock final : public Part {
     const double h = g.size_m / 2, W = g.block_width_m / 2;
     stack_.first_cap = {0, 0, -g.depth_m};
     stack_.last_cap = {0, 0, -g.block_height_m};
-    stack_.rings = {{square, h, -g.depth_m},
-                    {square, h, -g.chamfer_m},
-                    {square, h + g.chamfer_m, 0.0},
-                    {true, W, 0.0},
-                    {true, W, -g.block_height_m}};
+    // The floor ring is a concave edge; the bore's wall and chamfer are concave
+    // faces when round (planar when square); the rims are convex edges.
+    stack_.rings = {{square, h, -g.depth_m, true},
+                    {square, h, -g.chamfer_m, false},
+                    {square, h + g.chamfer_m, 0.0, false},
+                    {true, W, 0.0, false},
+                    {true, W, -g.block_height_m, false}};
+    stack_.face_concave = {false, !square, !square, false, false, false};
     stack_.segments = square ? 4 : segments;
     stack_.angle_offset = square ? M_PI / 4 : 0.0;
   }
@@ -243,8 +239,8 @@ class HoleBlock final : public Part {
     return -d_cav;
   }
   TriangleMesh mesh() const override { return stack_.mesh(); }
-  std::vector<SurfacePoint> surfaceSamples(double spacing) const override {
-    return stack_.samples(spacing, [this](const Vector3& p) {
+  std::vector<SurfacePoint> surfaceSamples(double around, double along) const override {
+    return stack_.samples(around, along, [this](const Vector3& p) {
       Vector3 n;
       signedDistance(p, &n);
       return n;

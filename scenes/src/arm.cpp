@@ -170,7 +170,7 @@ Arm::Arm(PhysicsWorld& world, const ArmConfig& config) : world_(world), config_(
     shapes_.push_back(std::make_unique<btSphereShape>(0.01));
     auto* col = new btMultiBodyLinkCollider(mb_, i);
     col->setCollisionShape(shapes_.back().get());
-    world_.world().addCollisionObject(col, /*group=*/0x2, /*mask=*/0);
+    world_.world().addCollisionObject(col, kGroupArm, /*mask=*/0);
     if (i < 0)
       mb_->setBaseCollider(col);
     else
@@ -299,6 +299,15 @@ Matrix3 Arm::bodyInertiaW(int i) const {
   if (i < 0) return Matrix3::Zero();
   const Matrix3 R = bodyState(i).X_WCm.linear();
   return R * fromBt(mb_->getLinkInertia(i)).asDiagonal() * R.transpose();
+}
+
+void Arm::attachGradedPart(std::shared_ptr<const meshes::Part> part, const Isometry3& X_SP, const ContactSettings& s) {
+  const LinkInfo& info = links_.at(config_.sensor_link);
+  attached_ = std::make_unique<GradedPartShape>(std::move(part), Isometry3(info.X_CmL * X_SP), s);
+  btMultiBodyLinkCollider* col = colliders_.at(sensor_link_ + 1);
+  world_.world().removeCollisionObject(col);
+  col->setCollisionShape(attached_.get());
+  world_.world().addCollisionObject(col, kGroupPart, kGroupPart);
 }
 
 void Arm::setToolExternalForce(const Vector3& f_W, const Vector3& p_W) {

@@ -15,6 +15,7 @@ PhysicsWorld::PhysicsWorld(const SolverSettings& s)
   dispatcher_->setDispatcherFlags(0);
   gContactBreakingThreshold = s.contact_breaking_threshold_m;
   world_->setGravity(btVector3(0, 0, -9.81));
+  graded_contact_ = registerGradedContact(*dispatcher_);
   auto& info = world_->getSolverInfo();
   info.m_numIterations = s.iterations;
   info.m_erp = s.erp;

@@ -30,6 +30,8 @@ struct TriangleMesh {
   }
   // Signed volume (positive when triangles face outward).
   double volume() const;
+  // Centre of the enclosed volume (uniform density).
+  Vector3 centroid() const;
   // Every edge shared by exactly two triangles, traversed once in each direction.
   bool isWatertight() const;
 };

@@ -30,6 +30,10 @@ namespace fitbench::meshes {
 struct SurfacePoint {
   Vector3 p;  // [m] in the part frame
   Vector3 n;  // outward unit normal
+  // On a concave face or edge (e.g. a bore's wall seen from its material): such a
+  // point is never the deepest point of a contact with a convex or flat feature
+  // of the mate, so contact generation may skip it.
+  bool concave = false;
 };
 
 class Part {
@@ -39,7 +43,10 @@ class Part {
   virtual double signedDistance(const Vector3& p, Vector3* gradient = nullptr) const = 0;
   virtual TriangleMesh mesh() const = 0;
   // Points on the surface, at most `spacing_m` apart along every rim and face.
-  virtual std::vector<SurfacePoint> surfaceSamples(double spacing_m) const = 0;
+  std::vector<SurfacePoint> surfaceSamples(double spacing_m) const { return surfaceSamples(spacing_m, spacing_m); }
+  // The same with one spacing around rims (and across caps) and another along the
+  // bands between rims (e.g. the peg's side): every rim is always sampled.
+  virtual std::vector<SurfacePoint> surfaceSamples(double around_m, double along_m) const = 0;
   // Largest distance between the mesh and the exact surface.
   virtual double tessellationError_m() const = 0;
   // Axis-aligned bounds of the material in the part frame.

@@ -23,8 +23,14 @@ class Profile {
   const std::vector<bool>& realEdges() const { return real_; }
 
  private:
+  struct Edge {
+    Vector2 a, b, ab;  // b stored, not a + ab: the crossing test needs exact vertices
+    double inv_len2;
+    bool real;
+  };
   std::vector<Vector2> v_;
   std::vector<bool> real_;
+  std::vector<Edge> edges_;
 };
 
 }  // namespace fitbench::meshes

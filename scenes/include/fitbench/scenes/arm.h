@@ -15,6 +15,7 @@
 
 #include "fitbench/controllers/robot_model.h"
 #include "fitbench/controllers/types.h"
+#include "fitbench/scenes/graded_contact.h"
 #include "fitbench/scenes/physics_world.h"
 
 class btMultiBody;
@@ -95,6 +96,11 @@ class Arm {
   const Vector3& toolExternalForce() const { return ext_f_W_; }
   const Vector3& toolExternalPoint() const { return ext_p_W_; }
 
+  // Gives the sensed tool body the collision shape of a graded part (its frame P at
+  // X_SP in the sensor link frame S) so it collides with other graded parts.
+  void attachGradedPart(std::shared_ptr<const meshes::Part> part, const Isometry3& X_SP, const ContactSettings& s);
+  const GradedPartShape* attachedPart() const { return attached_.get(); }
+
   btMultiBody* multiBody() { return mb_; }
   PhysicsWorld& physics() { return world_; }
   int sensorBulletLink() const { return sensor_link_; }
@@ -117,6 +123,7 @@ class Arm {
   Vector7 tau_cmd_ = Vector7::Zero(), tau_applied_ = Vector7::Zero(), tau_max_ = Vector7::Constant(1e9);
   Vector3 ext_f_W_ = Vector3::Zero(), ext_p_W_ = Vector3::Zero();
   int sensor_link_ = -1;
+  std::unique_ptr<GradedPartShape> attached_;
 };
 
 }  // namespace fitbench::scenes

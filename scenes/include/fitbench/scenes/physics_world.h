@@ -5,6 +5,8 @@
 
 #include <memory>
 
+#include "fitbench/scenes/graded_contact.h"
+
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -39,6 +41,10 @@ class PhysicsWorld {
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
   std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+  std::unique_ptr<btCollisionAlgorithmCreateFunc> graded_contact_;
 };
+
+// Collision filter groups.
+enum CollisionGroup : int { kGroupArm = 0x2, kGroupPart = 0x4 };
 
 }  // namespace fitbench::scenes

@@ -1,0 +1,104 @@
+// Contact generation for tolerance-graded part pairs inside Bullet.
+//
+// Bullet's stock shapes cannot hold an H7/h6 fit (FEASIBILITY.md), so graded parts
+// get a collision shape of their own (GradedPartShape, Bullet's reserved
+// CUSTOM_CONCAVE_SHAPE_TYPE) and a collision algorithm registered with the
+// dispatcher for that shape pair. Bullet's constraint solver and multibody are
+// kept. Each step, for a pair (A, B):
+//
+//   1. surface samples of A (points with normals on rims, edges and faces) that lie
+//      inside B's bounds are evaluated in B's exact signed distance, and vice versa
+//      (a bounding-volume tree over each part's samples culls the rest);
+//   2. every sample closer than `threshold_m` is a candidate contact at the exact
+//      closest point with B's exact normal; a positive distance makes it
+//      speculative, so fast approaches do not tunnel;
+//   3. candidates are reduced to at most `max_contacts` well-spread points: the
+//      deepest per spatial cell and normal direction, then farthest-point sampling
+//      from the deepest;
+//   4. the points go into as many persistent manifolds as needed (4 points each),
+//      refilled every step, with the previous step's normal impulse of the same
+//      sample as warm start.
+//
+// It serves any pair of meshes::Part (round and square pegs now), not one cylinder.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+
+#include "fitbench/controllers/types.h"
+#include "fitbench/meshes/part.h"
+
+namespace fitbench::scenes {
+
+struct ContactSettings {
+  double sample_spacing_around_m = 1.0e-3;  // around rims and across faces
+  double sample_spacing_along_m = 2.5e-3;   // along bands between rims (e.g. the peg's side)
+  double threshold_m = 50e-6;               // processing threshold (speculative beyond 0)
+  int max_contacts = 16;
+  double reduction_cell_m = 2.0e-3;
+  // Farthest-point selection score: spread minus depth_weight × distance, so a
+  // contact 10 µm nearer counts like one 1 mm farther from those chosen.
+  double depth_weight = 100.0;
+  double friction = 0.57;     // steel on steel, dry (kinetic), see README
+  double restitution = 0.0;
+};
+
+// A graded part as a Bullet collision shape. X_CP is the pose of the part frame P
+// in the collision object's frame C (for a multibody link, its centre-of-mass frame).
+class GradedPartShape : public btCollisionShape {
+ public:
+  GradedPartShape(std::shared_ptr<const meshes::Part> part, const controllers::Isometry3& X_CP,
+                  const ContactSettings& settings);
+  ~GradedPartShape() override;
+
+  const meshes::Part& part() const { return *part_; }
+  const controllers::Isometry3& X_CP() const { return X_CP_; }
+  const ContactSettings& settings() const { return settings_; }
+
+  // Samples in the part frame and the indices of those inside an axis-aligned box
+  // (part frame).
+  const std::vector<meshes::SurfacePoint>& samples() const { return samples_; }
+  void query(const Eigen::AlignedBox3d& box_P, std::vector<int>& out) const;
+
+  void getAabb(const btTransform& t, btVector3& aabbMin, btVector3& aabbMax) const override;
+  void setLocalScaling(const btVector3& s) override { scaling_ = s; }
+  const btVector3& getLocalScaling() const override { return scaling_; }
+  void calculateLocalInertia(btScalar mass, btVector3& inertia) const override;
+  const char* getName() const override { return "GradedPartShape"; }
+  void setMargin(btScalar m) override { margin_ = m; }
+  btScalar getMargin() const override { return margin_; }
+
+ private:
+  struct Node {
+    Eigen::AlignedBox3d box;
+    int begin, end;      // sample range (leaves)
+    int left = -1, right = -1;
+  };
+  int build(int begin, int end);
+
+  std::shared_ptr<const meshes::Part> part_;
+  controllers::Isometry3 X_CP_;
+  ContactSettings settings_;
+  std::vector<meshes::SurfacePoint> samples_;
+  std::vector<Node> nodes_;
+  btVector3 scaling_{1, 1, 1};
+  btScalar margin_ = 0;
+};
+
+// Statistics of the last processCollision of every graded pair (for reports).
+struct ContactStats {
+  long candidates = 0;   // samples closer than the threshold
+  long contacts = 0;     // after reduction
+  long evaluated = 0;    // signed-distance evaluations
+};
+ContactStats& gradedContactStats();  // accumulated since the last reset
+void resetGradedContactStats();
+
+// Registers the graded-pair algorithm with the dispatcher (once per dispatcher).
+// The returned object must outlive the dispatcher's use of it.
+std::unique_ptr<btCollisionAlgorithmCreateFunc> registerGradedContact(btCollisionDispatcher& dispatcher);
+
+}  // namespace fitbench::scenes

@@ -1,0 +1,89 @@
+// The peg-in-hole scene: the arm holds a graded peg over a graded block fixed on
+// the table; contact between them comes from graded_contact.h.
+//
+// Frames: H is the hole frame (centre of the entry, z out of the block) at X_WH;
+// P the peg frame (centre of the tip, z towards the top). The peg is grasped with
+// its top at the tool centre point T and its axis along T's z: X_TP = (Rx(π), [0, 0, L]).
+// The arm starts (by inverse kinematics) with the tip at `approach_m` above the
+// entry plus a lateral offset, the peg axis tilted by (wx, wy) about the world x
+// and y axes through the tip.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "fitbench/meshes/part.h"
+#include "fitbench/scenes/graded_contact.h"
+#include "fitbench/scenes/simulation.h"
+
+namespace fitbench::scenes {
+
+struct PegInHoleConfig {
+  SimulationConfig sim;
+  meshes::PartPairSpec parts;
+  ContactSettings contact;
+  Isometry3 X_WH = Isometry3(Eigen::Translation3d(-0.216, -0.340, 0.20));  // paper table I: x, y
+  double approach_m = 1e-3;         // initial tip height above the entry
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();   // initial lateral tip offset (world x, y)
+  Eigen::Vector2d misalign_rad = Eigen::Vector2d::Zero();  // initial tilt about world x, y
+  double peg_density_kg_m3 = 7850;  // steel
+  Vector7 q_seed = (Vector7() << -2.136, 0.2, 0, -2.0, 0, 2.2, -1.35).finished();
+  int penetration_every = 10;       // cycles between geometric penetration measurements
+  double penetration_spacing_m = 0.5e-3;
+};
+
+// The insertion state, measured geometrically from the poses (not from contacts).
+struct InsertionState {
+  double depth_m = 0;        // depth of the peg tip below the entry, along the hole axis
+  double lateral_m = 0;      // distance of the tip from the hole axis
+  double tilt_rad = 0;       // angle between the peg and hole axes
+  int contacts = 0;          // contact points between peg and block in the last step
+  double penetration_m = 0;  // deepest penetration at the last measurement (>= 0)
+  Vector3 contact_force_W = Vector3::Zero();  // sum of contact forces on the peg, last step
+};
+
+class PegInHoleScene {
+ public:
+  explicit PegInHoleScene(const PegInHoleConfig& config);  // throws naming the bad field
+  ~PegInHoleScene();
+
+  Simulation& sim() { return *sim_; }
+  const PegInHoleConfig& config() const { return config_; }
+  const meshes::PartPair& parts() const { return parts_; }
+  double targetDepth_m() const { return parts_.hole_geometry.depth_m; }
+  double pegMass_kg() const { return peg_mass_; }
+
+  // One control cycle, then the insertion state (penetration every N cycles).
+  controllers::UpdateStatus cycle(controllers::Controller& controller);
+  const InsertionState& state() const { return state_; }
+  double maxPenetration_m() const { return max_penetration_; }
+  // Deepest penetration now, measured with dense samples of both parts.
+  double measurePenetration() const;
+  Isometry3 X_WP() const;
+  Isometry3 X_HP() const;
+
+ private:
+  void updateState(bool measure);
+
+  PegInHoleConfig config_;
+  meshes::PartPair parts_;
+  std::shared_ptr<const meshes::Part> peg_, block_;
+  double peg_mass_ = 0;
+  Isometry3 X_SP_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<GradedPartShape> block_shape_;
+  std::unique_ptr<btCollisionObject> block_object_;
+  std::vector<meshes::SurfacePoint> peg_probe_, block_probe_;
+  InsertionState state_;
+  double max_penetration_ = 0;
+};
+
+// The scripted driver for physics tests (not part of the zoo): a stiff Cartesian
+// hold of the lateral position and the orientation the tool had at reset, and a
+// constant push along the base's −z axis:
+//   F = [K_p (p₀ − p) − D_p v  (x, y);  −push (z);  K_r e_R − D_r ω],
+//   τ = Jᵀ F + g + c + Nᵀ (K₀ (q₀ − q) − D₀ q̇)
+// Registered as "scripted" by registerSceneControllers().
+void registerSceneControllers();
+
+}  // namespace fitbench::scenes

@@ -1,0 +1,309 @@
+#include "fitbench/scenes/graded_contact.h"
+
+#include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <algorithm>
+#include <cmath>
+#include <Eigen/Geometry>
+#include <unordered_map>
+
+#include "bullet_convert.h"
+
+namespace fitbench::scenes {
+
+using controllers::Isometry3;
+using controllers::Vector3;
+
+namespace {
+thread_local ContactStats g_stats;
+constexpr int kLeafSize = 16;
+}  // namespace
+
+ContactStats& gradedContactStats() { return g_stats; }
+void resetGradedContactStats() { g_stats = ContactStats{}; }
+
+GradedPartShape::GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP,
+                                 const ContactSettings& settings)
+    : part_(std::move(part)), X_CP_(X_CP), settings_(settings),
+      samples_(part_->surfaceSamples(settings.sample_spacing_around_m, settings.sample_spacing_along_m)) {
+  m_shapeType = CUSTOM_CONCAVE_SHAPE_TYPE;
+  if (!samples_.empty()) build(0, static_cast<int>(samples_.size()));
+}
+
+GradedPartShape::~GradedPartShape() = default;
+
+int GradedPartShape::build(int begin, int end) {
+  Node node;
+  node.begin = begin;
+  node.end = end;
+  for (int i = begin; i < end; ++i) node.box.extend(samples_[i].p);
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.push_back(node);
+  if (end - begin > kLeafSize) {
+    int axis;
+    (node.box.max() - node.box.min()).maxCoeff(&axis);
+    const int mid = (begin + end) / 2;
+    std::nth_element(samples_.begin() + begin, samples_.begin() + mid, samples_.begin() + end,
+                     [axis](const meshes::SurfacePoint& a, const meshes::SurfacePoint& b) { return a.p(axis) < b.p(axis); });
+    const int l = build(begin, mid);
+    const int r = build(mid, end);
+    nodes_[index].left = l;
+    nodes_[index].right = r;
+  }
+  return index;
+}
+
+void GradedPartShape::query(const Eigen::AlignedBox3d& box, std::vector<int>& out) const {
+  if (nodes_.empty()) return;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    if (!n.box.intersects(box)) continue;
+    if (n.left < 0) {
+      for (int i = n.begin; i < n.end; ++i)
+        if (box.contains(samples_[i].p)) out.push_back(i);
+    } else {
+      stack[top++] = n.left;
+      stack[top++] = n.right;
+    }
+  }
+}
+
+void GradedPartShape::getAabb(const btTransform& t, btVector3& aabbMin, btVector3& aabbMax) const {
+  const Eigen::AlignedBox3d b = part_->bounds();
+  const Isometry3 X = fromBt(t) * X_CP_;
+  Eigen::AlignedBox3d w;
+  for (int c = 0; c < 8; ++c) w.extend(X * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  const double m = settings_.threshold_m;
+  aabbMin = toBt(Vector3(w.min() - Vector3::Constant(m)));
+  aabbMax = toBt(Vector3(w.max() + Vector3::Constant(m)));
+}
+
+void GradedPartShape::calculateLocalInertia(btScalar mass, btVector3& inertia) const {
+  // Only a fallback: bodies carrying graded parts get their inertia from the model.
+  const Eigen::Vector3d e = part_->bounds().sizes();
+  inertia = btVector3(mass / 12 * (e.y() * e.y() + e.z() * e.z()), mass / 12 * (e.x() * e.x() + e.z() * e.z()),
+                      mass / 12 * (e.x() * e.x() + e.y() * e.y()));
+}
+
+namespace {
+
+struct Candidate {
+  Vector3 p_on_b_W, p_on_a_W, n_W;  // normal on B (from B towards A)
+  double d;
+  double d_eff;  // predicted gap after the next step (ranking only)
+  int key;                         // (side << 30) | sample index, for warm starting
+};
+
+class GradedPairAlgorithm : public btCollisionAlgorithm {
+ public:
+  GradedPairAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* w0,
+                      const btCollisionObjectWrapper* w1)
+      : btCollisionAlgorithm(ci), obj0_(w0->getCollisionObject()), obj1_(w1->getCollisionObject()) {}
+
+  ~GradedPairAlgorithm() override {
+    for (auto* m : manifolds_) m_dispatcher->releaseManifold(m);
+  }
+
+  void processCollision(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1, const btDispatcherInfo&,
+                        btManifoldResult* result) override {
+    // Keep body 0 / body 1 in the order the manifolds were made with.
+    const bool swapped = w0->getCollisionObject() != obj0_;
+    const btCollisionObjectWrapper* a = swapped ? w1 : w0;
+    const btCollisionObjectWrapper* b = swapped ? w0 : w1;
+    const auto* shape_a = static_cast<const GradedPartShape*>(a->getCollisionShape());
+    const auto* shape_b = static_cast<const GradedPartShape*>(b->getCollisionShape());
+    const Isometry3 X_WA = fromBt(a->getWorldTransform()) * shape_a->X_CP();
+    const Isometry3 X_WB = fromBt(b->getWorldTransform()) * shape_b->X_CP();
+    const ContactSettings& s = shape_a->settings();
+
+    // Speculative margin: at least the threshold, and 1.5 times how far any point
+    // of one part moved relative to the other over the last step, so that a fast
+    // approach is caught before it tunnels.
+    const Isometry3 X_BA = X_WB.inverse() * X_WA;
+    double threshold = s.threshold_m;
+    const Isometry3 X_BA_prev = has_previous_pose_ ? previous_X_BA_ : X_BA;
+    if (has_previous_pose_) {
+      const Isometry3 delta = X_BA * previous_X_BA_.inverse();
+      const double reach = X_BA.translation().norm() + shape_a->part().bounds().sizes().norm() +
+                           shape_b->part().bounds().sizes().norm();
+      const double motion = delta.translation().norm() + Eigen::AngleAxisd(delta.linear()).angle() * reach;
+      threshold = std::max(threshold, 1.5 * motion);
+    }
+    previous_X_BA_ = X_BA;
+    has_previous_pose_ = true;
+
+    // Previous impulses by sample, for warm starting.
+    previous_.clear();
+    for (auto* m : manifolds_)
+      for (int i = 0; i < m->getNumContacts(); ++i)
+        previous_[m->getContactPoint(i).m_index1] = m->getContactPoint(i).m_appliedImpulse;
+
+    candidates_.clear();
+    collect(*shape_a, X_WA, *shape_b, X_WB, X_BA_prev, 0, threshold);  // A's samples in B's distance
+    collect(*shape_b, X_WB, *shape_a, X_WA, X_BA_prev.inverse(), 1, threshold);  // B's samples in A's distance
+    g_stats.candidates += static_cast<long>(candidates_.size());
+    reduce(s);
+    g_stats.contacts += static_cast<long>(chosen_.size());
+
+    // Fill manifolds, 4 points each.
+    const std::size_t needed = (chosen_.size() + MANIFOLD_CACHE_SIZE - 1) / MANIFOLD_CACHE_SIZE;
+    while (manifolds_.size() < needed) manifolds_.push_back(m_dispatcher->getNewManifold(obj0_, obj1_));
+    for (auto* m : manifolds_) m->clearManifold();
+    const btTransform T0 = obj0_->getWorldTransform(), T1 = obj1_->getWorldTransform();
+    const btTransform T0inv = T0.inverse(), T1inv = T1.inverse();
+    for (std::size_t i = 0; i < chosen_.size(); ++i) {
+      const Candidate& c = candidates_[chosen_[i]];
+      const btVector3 pa = toBt(c.p_on_a_W), pb = toBt(c.p_on_b_W);
+      btManifoldPoint pt(T0inv * pa, T1inv * pb, toBt(c.n_W), c.d);
+      pt.m_positionWorldOnA = pa;
+      pt.m_positionWorldOnB = pb;
+      pt.m_combinedFriction = s.friction;
+      pt.m_combinedRestitution = s.restitution;
+      pt.m_index0 = c.key >> 30;
+      pt.m_index1 = c.key;
+      auto it = previous_.find(c.key);
+      if (it != previous_.end()) pt.m_appliedImpulse = it->second;
+      btPersistentManifold* m = manifolds_[i / MANIFOLD_CACHE_SIZE];
+      m->addManifoldPoint(pt);
+    }
+    (void)result;
+  }
+
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return 1;
+  }
+
+  void getAllContactManifolds(btManifoldArray& array) override {
+    for (auto* m : manifolds_) array.push_back(m);
+  }
+
+  struct CreateFunc : public btCollisionAlgorithmCreateFunc {
+    btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                   const btCollisionObjectWrapper* w0,
+                                                   const btCollisionObjectWrapper* w1) override {
+      void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(GradedPairAlgorithm));
+      return new (mem) GradedPairAlgorithm(ci, w0, w1);
+    }
+  };
+
+ private:
+  // Samples of `from` (pose X_WF) evaluated in the exact distance of `to` (X_WT).
+  // X_TF_prev is the previous step's relative pose: each candidate's closing
+  // distance over the next step is predicted from it (constant relative velocity)
+  // and ranks it by its effective gap d_eff = d − closing.
+  void collect(const GradedPartShape& from, const Isometry3& X_WF, const GradedPartShape& to, const Isometry3& X_WT,
+               const Isometry3& X_TF_prev, int side, double threshold) {
+    const Isometry3 X_FT = X_WF.inverse() * X_WT;
+    const Isometry3 X_TF = X_FT.inverse();
+    // The mate's bounds (grown by the threshold) in this part's frame.
+    const Eigen::AlignedBox3d mate = to.part().bounds();
+    Eigen::AlignedBox3d box;
+    for (int c = 0; c < 8; ++c) box.extend(X_FT * mate.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    box.min().array() -= threshold;
+    box.max().array() += threshold;
+    indices_.clear();
+    from.query(box, indices_);
+    g_stats.evaluated += static_cast<long>(indices_.size());
+    const auto& samples = from.samples();
+    for (int i : indices_) {
+      const Vector3 p_T = X_TF * samples[i].p;
+      Vector3 n_T;
+      const double d = to.part().signedDistance(p_T, &n_T);
+      if (d >= threshold) continue;
+      const double closing = -(p_T - X_TF_prev * samples[i].p).dot(n_T);
+      const Vector3 p_W = X_WF * samples[i].p;
+      const Vector3 n_W = X_WT.linear() * n_T;  // outward normal of `to`
+      Candidate c;
+      if (side == 0) {  // `to` is B: normal on B, point on B is the closest surface point
+        c.n_W = n_W;
+        c.p_on_a_W = p_W;
+        c.p_on_b_W = p_W - d * n_W;
+      } else {  // `to` is A: normal on B is minus A's normal; the sample lies on B
+        c.n_W = -n_W;
+        c.p_on_b_W = p_W;
+        c.p_on_a_W = p_W - d * n_W;
+      }
+      c.d = d;
+      c.d_eff = d - std::max(0.0, closing);
+      c.key = (side << 30) | i;
+      candidates_.push_back(c);
+    }
+  }
+
+  // Deepest candidate per (cell, normal octant), then farthest-point sampling.
+  void reduce(const ContactSettings& s) {
+    chosen_.clear();
+    if (candidates_.empty()) return;
+    cells_.clear();
+    const double inv = 1.0 / s.reduction_cell_m;
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+      const Candidate& c = candidates_[i];
+      const long long cx = static_cast<long long>(std::floor(c.p_on_b_W.x() * inv));
+      const long long cy = static_cast<long long>(std::floor(c.p_on_b_W.y() * inv));
+      const long long cz = static_cast<long long>(std::floor(c.p_on_b_W.z() * inv));
+      const int oct = (c.n_W.x() > 0) | ((c.n_W.y() > 0) << 1) | ((c.n_W.z() > 0) << 2);
+      const long long key = ((cx * 73856093LL) ^ (cy * 19349663LL) ^ (cz * 83492791LL)) * 8 + oct;
+      auto [it, inserted] = cells_.emplace(key, static_cast<int>(i));
+      if (!inserted && c.d_eff < candidates_[it->second].d_eff) it->second = static_cast<int>(i);
+    }
+    reps_.clear();
+    for (const auto& [k, i] : cells_) reps_.push_back(i);
+    std::sort(reps_.begin(), reps_.end());  // deterministic order regardless of hashing
+    if (static_cast<int>(reps_.size()) <= s.max_contacts) {
+      chosen_ = reps_;
+      return;
+    }
+    // Start from the deepest (by effective gap), then repeatedly the point with the
+    // best spread-versus-gap score.
+    int first = reps_[0];
+    for (int i : reps_)
+      if (candidates_[i].d_eff < candidates_[first].d_eff) first = i;
+    chosen_.push_back(first);
+    min_dist_.assign(reps_.size(), 1e300);
+    while (static_cast<int>(chosen_.size()) < s.max_contacts) {
+      const Vector3& last = candidates_[chosen_.back()].p_on_b_W;
+      int best = -1;
+      double best_score = -1;
+      for (std::size_t k = 0; k < reps_.size(); ++k) {
+        const double dist = (candidates_[reps_[k]].p_on_b_W - last).norm();
+        min_dist_[k] = std::min(min_dist_[k], dist);
+        const double score = min_dist_[k] - s.depth_weight * candidates_[reps_[k]].d_eff;
+        if (min_dist_[k] > 0 && score > best_score) {
+          best_score = score;
+          best = static_cast<int>(k);
+        }
+      }
+      if (best < 0) break;
+      chosen_.push_back(reps_[best]);
+      min_dist_[best] = 0;
+    }
+  }
+
+  const btCollisionObject* obj0_;
+  const btCollisionObject* obj1_;
+  Isometry3 previous_X_BA_ = Isometry3::Identity();
+  bool has_previous_pose_ = false;
+  std::vector<btPersistentManifold*> manifolds_;
+  std::vector<Candidate> candidates_;
+  std::vector<int> indices_, reps_, chosen_;
+  std::vector<double> min_dist_;
+  std::unordered_map<long long, int> cells_;
+  std::unordered_map<int, double> previous_;
+};
+
+}  // namespace
+
+std::unique_ptr<btCollisionAlgorithmCreateFunc> registerGradedContact(btCollisionDispatcher& dispatcher) {
+  auto f = std::make_unique<GradedPairAlgorithm::CreateFunc>();
+  dispatcher.registerCollisionCreateFunc(CUSTOM_CONCAVE_SHAPE_TYPE, CUSTOM_CONCAVE_SHAPE_TYPE, f.get());
+  return f;
+}
+
+}  // namespace fitbench::scenes

@@ -1,0 +1,112 @@
+#include "fitbench/scenes/peg_in_hole.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <stdexcept>
+
+#include "bullet_convert.h"
+#include "fitbench/scenes/ik.h"
+
+namespace fitbench::scenes {
+
+PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) {
+  if (!(config.approach_m >= 0.0)) throw std::invalid_argument("approach_m must be >= 0");
+  if (!(config.peg_density_kg_m3 > 0.0)) throw std::invalid_argument("peg_density_kg_m3 must be > 0");
+  if (config.penetration_every < 1) throw std::invalid_argument("penetration_every must be >= 1");
+  parts_ = meshes::makePartPair(config.parts);
+  peg_ = std::shared_ptr<const meshes::Part>(std::move(parts_.peg));
+  block_ = std::shared_ptr<const meshes::Part>(std::move(parts_.block));
+
+  // Peg mass properties: volume and centroid from its mesh (error below 1e-6
+  // relative), inertia as a solid cylinder or square prism of its size.
+  const meshes::TriangleMesh peg_mesh = peg_->mesh();
+  peg_mass_ = config.peg_density_kg_m3 * peg_mesh.volume();
+  const Vector3 com_P = peg_mesh.centroid();
+  const double a = parts_.peg_geometry.size_m / 2, L = parts_.peg_geometry.length_m;
+  const bool square = config.parts.shape == meshes::PairShape::kSquare;
+  const double axial = square ? peg_mass_ * (2 * a) * (2 * a) / 6 : peg_mass_ * a * a / 2;
+  const double transverse = square ? peg_mass_ * ((2 * a) * (2 * a) + L * L) / 12 : peg_mass_ * (3 * a * a + L * L) / 12;
+  const Matrix3 I_P = Eigen::Vector3d(transverse, transverse, axial).asDiagonal();
+
+  // Grasp: top of the peg at the TCP, peg axis along the tool's z.
+  Isometry3 X_TP = Isometry3::Identity();
+  X_TP.linear() = Eigen::AngleAxisd(M_PI, Vector3::UnitX()).toRotationMatrix();
+  X_TP.translation() = Vector3(0, 0, L);
+  controllers::RobotModelOptions mo;
+  mo.sensor_link = config.sim.arm.sensor_link;
+  mo.tool_link = config.sim.arm.tool_link;
+  const auto model = controllers::RobotModel::fromUrdfFile(config.sim.arm.urdf_path, mo);
+  auto data = model.createData();
+  model.compute(config.q_seed, Vector7::Zero(), *data, controllers::RobotModel::kPoses);
+  const Isometry3 X_ST = data->X_BS.inverse() * data->X_BT;
+  X_SP_ = X_ST * X_TP;
+
+  SimulationConfig sc = config.sim;
+  sc.arm.payload.mass_kg = peg_mass_;
+  sc.arm.payload.p_SoPcm_S = X_SP_ * com_P;
+  sc.arm.payload.I_Pcm_S = X_SP_.linear() * I_P * X_SP_.linear().transpose();
+
+  // Initial pose: tip above the entry, offset and tilted about the tip.
+  Isometry3 X_WP0 = Isometry3::Identity();
+  X_WP0.linear() = (Eigen::AngleAxisd(config.misalign_rad.x(), Vector3::UnitX()) *
+                    Eigen::AngleAxisd(config.misalign_rad.y(), Vector3::UnitY()))
+                       .toRotationMatrix() *
+                   config.X_WH.linear();
+  X_WP0.translation() = config.X_WH * Vector3(config.offset_m.x(), config.offset_m.y(), config.approach_m);
+  const Isometry3 X_BT0 = sc.arm.X_WB.inverse() * X_WP0 * X_TP.inverse();
+  sc.arm.q0_rad = solveIk(model, X_BT0, config.q_seed);
+
+  sim_ = std::make_unique<Simulation>(sc);
+  sim_->arm().attachGradedPart(peg_, X_SP_, config.contact);
+  block_shape_ = std::make_unique<GradedPartShape>(block_, Isometry3::Identity(), config.contact);
+  block_object_ = std::make_unique<btCollisionObject>();
+  block_object_->setCollisionShape(block_shape_.get());
+  block_object_->setWorldTransform(toBt(config.X_WH));
+  sim_->world().world().addCollisionObject(block_object_.get(), kGroupPart, kGroupPart);
+
+  // Probes for the geometric penetration: dense samples of the peg, and of the
+  // block near the hole.
+  peg_probe_ = peg_->surfaceSamples(config.penetration_spacing_m);
+  const double reach = parts_.hole_geometry.size_m / 2 + parts_.hole_geometry.chamfer_m + 1e-3;
+  for (const auto& s : block_->surfaceSamples(config.penetration_spacing_m))
+    if (std::abs(s.p.x()) < reach && std::abs(s.p.y()) < reach && s.p.z() > -parts_.hole_geometry.depth_m - 1e-3)
+      block_probe_.push_back(s);
+  updateState(true);
+}
+
+PegInHoleScene::~PegInHoleScene() {
+  if (sim_ && block_object_) sim_->world().world().removeCollisionObject(block_object_.get());
+}
+
+Isometry3 PegInHoleScene::X_WP() const { return sim_->arm().linkPose(config_.sim.arm.sensor_link) * X_SP_; }
+Isometry3 PegInHoleScene::X_HP() const { return config_.X_WH.inverse() * X_WP(); }
+
+double PegInHoleScene::measurePenetration() const {
+  const Isometry3 X_HP_now = X_HP();
+  const Isometry3 X_PH = X_HP_now.inverse();
+  double d_min = 0.0;
+  for (const auto& s : peg_probe_) d_min = std::min(d_min, block_->signedDistance(X_HP_now * s.p));
+  for (const auto& s : block_probe_) d_min = std::min(d_min, peg_->signedDistance(X_PH * s.p));
+  return -d_min;
+}
+
+void PegInHoleScene::updateState(bool measure) {
+  const Isometry3 X = X_HP();
+  state_.depth_m = -X.translation().z();
+  state_.lateral_m = std::hypot(X.translation().x(), X.translation().y());
+  state_.tilt_rad = std::acos(std::clamp(X.linear()(2, 2), -1.0, 1.0));
+  state_.contacts = sim_->sensor().contactPointCount();
+  state_.contact_force_W = sim_->sensor().contactForce_W();
+  if (measure) {
+    state_.penetration_m = measurePenetration();
+    max_penetration_ = std::max(max_penetration_, state_.penetration_m);
+  }
+}
+
+controllers::UpdateStatus PegInHoleScene::cycle(controllers::Controller& controller) {
+  const auto status = sim_->cycle(controller);
+  updateState(sim_->cycles() % config_.penetration_every == 0);
+  return status;
+}
+
+}  // namespace fitbench::scenes

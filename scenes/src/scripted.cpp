@@ -1,0 +1,108 @@
+// The scripted driver of physics tests (see peg_in_hole.h): task-space inverse
+// dynamics at a control point C (e.g. the peg tip). Lateral (base x, y) and
+// rotational accelerations follow a critically damped hold of the pose at reset,
+//   a*_i = ω² e_i − 2ζω v_i,
+// while the base-z force is a damped push, F_z = −push − D_z v_z (D_z makes the
+// insertion quasi-static: terminal speed push/D_z; at rest the full push acts). The lateral and rotational rows use
+// the measured z acceleration of C (a filtered derivative of its velocity), so the
+// coupling of Λ_C neither moves C sideways while the push accelerates it nor
+// presses it into a wall once it is stopped:
+//   F = Λ_C ([a*_x, a*_y, â_z, a*_rot] − J̇_C q̇),  then F_z = −push.
+#include <Eigen/Cholesky>
+
+#include "fitbench/controllers/filters.h"
+#include "fitbench/scenes/peg_in_hole.h"
+
+namespace fitbench::scenes {
+
+namespace {
+
+using namespace controllers;
+
+Matrix3 skew(const Vector3& r) {
+  Matrix3 S;
+  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return S;
+}
+
+class ScriptedDriver final : public Controller {
+ public:
+  ScriptedDriver(std::shared_ptr<const RobotModel> model, const Params& p, double T)
+      : model_(std::move(model)), data_(model_->createData()), push_(p.scalar("push_N", 20.0)),
+        d_push_(p.scalar("d_push", 1000.0)),
+        w_lat_(p.scalar("omega_lateral", 100.0)), w_rot_(p.scalar("omega_rot", 100.0)), zeta_(p.scalar("zeta", 1.0)),
+        offset_(p.scalar("point_offset_m", 0.0)), qdot_(makeDifferentiator<kNumJoints>(100.0, T)),
+        az_(makeDifferentiator<1>(100.0, T)) {
+    p.rejectUnknown({"push_N", "d_push", "omega_lateral", "omega_rot", "zeta", "point_offset_m"}, "scripted");
+    if (w_lat_ < 0 || w_rot_ < 0 || zeta_ < 0 || d_push_ < 0)
+      throw ConfigError("scripted: omega_*, zeta and d_push must be >= 0");
+  }
+  void reset(const ControllerInput& in) override {
+    q0_ = in.q_rad;
+    qdot_.reset(in.q_rad, Vector7::Zero());
+    az_.reset(Eigen::Matrix<double, 1, 1>::Zero(), Eigen::Matrix<double, 1, 1>::Zero());
+    model_->compute(in.q_rad, Vector7::Zero(), *data_, RobotModel::kPoses);
+    R0_ = data_->X_BT.linear();
+    p0_ = data_->X_BT * Vector3(0, 0, offset_);
+  }
+  UpdateStatus update(const ControllerInput& in, Vector7& tau) noexcept override {
+    const Vector7& qd = qdot_.step(in.q_rad);
+    if (!model_->compute(in.q_rad, qd, *data_, RobotModel::kAll)) return UpdateStatus::kModelFailure;
+    // Jacobian and bias acceleration of the control point C = T + r.
+    const Vector3 r = data_->X_BT.linear() * Vector3(0, 0, offset_);
+    Jacobian J_C = data_->J;
+    J_C.topRows<3>() -= skew(r) * data_->J.bottomRows<3>();
+    const Vector6 V_C = J_C * qd;
+    const Vector3 w = V_C.tail<3>();
+    Vector6 bias = data_->Jdot_qdot;
+    bias.head<3>() += data_->Jdot_qdot.tail<3>().cross(r) + w.cross(w.cross(r));
+    const Matrix6 L = taskSpaceInertia(data_->M, J_C);
+
+    const Vector3 e_p = p0_ - (data_->X_BT.translation() + r);
+    const Eigen::AngleAxisd aa(R0_ * data_->X_BT.linear().transpose());
+    const Vector3 e_r = aa.angle() * aa.axis();
+    Vector6 a;
+    a.head<2>() = w_lat_ * w_lat_ * e_p.head<2>() - 2 * zeta_ * w_lat_ * V_C.head<2>();
+    a.tail<3>() = w_rot_ * w_rot_ * e_r - 2 * zeta_ * w_rot_ * w;
+    Eigen::Matrix<double, 1, 1> vz;
+    vz << V_C(2);
+    a(2) = az_.step(vz)(0);
+    Vector6 F = L * (a - bias);
+    F(2) = -push_ - d_push_ * V_C(2);
+    const Eigen::LLT<Matrix7> llt(data_->M);
+    const Matrix7 Nt = Matrix7::Identity() - J_C.transpose() * L * llt.solve(J_C.transpose()).transpose();
+    tau = J_C.transpose() * F + data_->g + data_->c + Nt * (10.0 * (q0_ - in.q_rad) - 2.0 * qd);
+    return tau.allFinite() ? UpdateStatus::kOk : UpdateStatus::kNonFinite;
+  }
+
+ private:
+  std::shared_ptr<const RobotModel> model_;
+  std::unique_ptr<RobotModelData> data_;
+  double push_, d_push_, w_lat_, w_rot_, zeta_, offset_;
+  FirstOrderFilter<kNumJoints> qdot_;
+  FirstOrderFilter<1> az_;
+  Vector7 q0_ = Vector7::Zero();
+  Matrix3 R0_ = Matrix3::Identity();
+  Vector3 p0_ = Vector3::Zero();
+};
+
+}  // namespace
+
+void registerSceneControllers() {
+  auto& reg = ControllerRegistry::instance();
+  if (reg.find("scripted")) return;
+  reg.add({"scripted",
+           "physics-test driver (not part of the zoo): task-space inverse dynamics holding the reset pose laterally "
+           "and in orientation at a control point, with a constant push along base -z",
+           {{"push_N", "20", "push along base -z [N]"},
+            {"d_push", "1000", "damping of the push [N s/m]: terminal speed push/d_push"},
+            {"omega_lateral", "100", "bandwidth of the lateral hold [rad/s]"},
+            {"omega_rot", "100", "bandwidth of the orientation hold [rad/s]"},
+            {"zeta", "1", "damping ratio of both holds"},
+            {"point_offset_m", "0", "control point along the tool z from the TCP [m] (the peg tip: its length)"}},
+           [](const Params& p, std::shared_ptr<const RobotModel> m, double T) -> std::unique_ptr<Controller> {
+             return std::make_unique<ScriptedDriver>(std::move(m), p, T);
+           }});
+}
+
+}  // namespace fitbench::scenes
