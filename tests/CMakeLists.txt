@@ -19,3 +19,4 @@ fitbench_test(controller_properties_test controllers/controller_properties_test.
 fitbench_test(free_space_test scenes/free_space_test.cpp)
 fitbench_test(parts_test meshes/parts_test.cpp)
 target_link_libraries(parts_test PRIVATE fcl)
+fitbench_test(peg_in_hole_test scenes/peg_in_hole_test.cpp)

@@ -329,8 +329,14 @@ PartPair makePartPair(const PartPairSpec& s) {
   pp.spec = s;
   pp.fit = evaluateFit(s.fit, s.nominal_mm);
   Rng rng(s.seed);
-  const double hole = realizeSize_m(s.nominal_mm, pp.fit.hole_um, true, s.realization, rng);
-  const double peg = realizeSize_m(s.nominal_mm, pp.fit.shaft_um, false, s.realization, rng);
+  const double hole = realizeSize_m(s.nominal_mm, pp.fit.hole_um, true, s.realization, rng) + 1e-6 * s.hole_offset_um;
+  const double peg = realizeSize_m(s.nominal_mm, pp.fit.shaft_um, false, s.realization, rng) + 1e-6 * s.peg_offset_um;
+  auto inZone = [&](double size_m, const Deviations& d) {
+    const double dev_um = (size_m - 1e-3 * s.nominal_mm) * 1e6;
+    return dev_um >= d.lower_um - 1e-6 && dev_um <= d.upper_um + 1e-6;
+  };
+  if (!inZone(hole, pp.fit.hole_um)) throw std::invalid_argument("hole_offset_um moves the hole out of its tolerance zone");
+  if (!inZone(peg, pp.fit.shaft_um)) throw std::invalid_argument("peg_offset_um moves the peg out of its tolerance zone");
   if (s.hole_depth_m >= s.block_height_m) throw std::invalid_argument("hole_depth_m must be less than block_height_m");
   if (s.peg_chamfer_m >= peg / 4 || s.hole_chamfer_m >= hole / 4)
     throw std::invalid_argument("chamfers must be smaller than a quarter of the part size");

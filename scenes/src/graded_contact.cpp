@@ -30,6 +30,10 @@ GradedPartShape::GradedPartShape(std::shared_ptr<const meshes::Part> part, const
     : part_(std::move(part)), X_CP_(X_CP), settings_(settings),
       samples_(part_->surfaceSamples(settings.sample_spacing_around_m, settings.sample_spacing_along_m)) {
   m_shapeType = CUSTOM_CONCAVE_SHAPE_TYPE;
+  // Concave samples can never be the deepest point against the mate's convex or
+  // flat features, which are sampled themselves: drop them.
+  samples_.erase(std::remove_if(samples_.begin(), samples_.end(), [](const meshes::SurfacePoint& s) { return s.concave; }),
+                 samples_.end());
   if (!samples_.empty()) build(0, static_cast<int>(samples_.size()));
 }
 
@@ -241,21 +245,34 @@ class GradedPairAlgorithm : public btCollisionAlgorithm {
   void reduce(const ContactSettings& s) {
     chosen_.clear();
     if (candidates_.empty()) return;
-    cells_.clear();
+    // Open-addressing table of cells (key -> representative), sized to a power of
+    // two at least twice the candidate count; reset by clearing used slots only.
+    std::size_t size = 64;
+    while (size < 2 * candidates_.size()) size *= 2;
+    if (slots_.size() < size) slots_.assign(size, Slot{});
+    const std::size_t mask = size - 1;
     const double inv = 1.0 / s.reduction_cell_m;
+    reps_.clear();
+    used_.clear();
     for (std::size_t i = 0; i < candidates_.size(); ++i) {
       const Candidate& c = candidates_[i];
       const long long cx = static_cast<long long>(std::floor(c.p_on_b_W.x() * inv));
       const long long cy = static_cast<long long>(std::floor(c.p_on_b_W.y() * inv));
       const long long cz = static_cast<long long>(std::floor(c.p_on_b_W.z() * inv));
       const int oct = (c.n_W.x() > 0) | ((c.n_W.y() > 0) << 1) | ((c.n_W.z() > 0) << 2);
-      const long long key = ((cx * 73856093LL) ^ (cy * 19349663LL) ^ (cz * 83492791LL)) * 8 + oct;
-      auto [it, inserted] = cells_.emplace(key, static_cast<int>(i));
-      if (!inserted && c.d_eff < candidates_[it->second].d_eff) it->second = static_cast<int>(i);
+      const unsigned long long key =
+          static_cast<unsigned long long>(((cx * 73856093LL) ^ (cy * 19349663LL) ^ (cz * 83492791LL)) * 8 + oct);
+      std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+      while (slots_[h].rep >= 0 && slots_[h].key != key) h = (h + 1) & mask;
+      if (slots_[h].rep < 0) {
+        slots_[h] = {key, static_cast<int>(reps_.size())};
+        used_.push_back(h);
+        reps_.push_back(static_cast<int>(i));
+      } else if (c.d_eff < candidates_[reps_[slots_[h].rep]].d_eff) {
+        reps_[slots_[h].rep] = static_cast<int>(i);
+      }
     }
-    reps_.clear();
-    for (const auto& [k, i] : cells_) reps_.push_back(i);
-    std::sort(reps_.begin(), reps_.end());  // deterministic order regardless of hashing
+    for (std::size_t h : used_) slots_[h].rep = -1;
     if (static_cast<int>(reps_.size()) <= s.max_contacts) {
       chosen_ = reps_;
       return;
@@ -294,7 +311,12 @@ class GradedPairAlgorithm : public btCollisionAlgorithm {
   std::vector<Candidate> candidates_;
   std::vector<int> indices_, reps_, chosen_;
   std::vector<double> min_dist_;
-  std::unordered_map<long long, int> cells_;
+  struct Slot {
+    unsigned long long key = 0;
+    int rep = -1;  // index into reps_, -1: empty
+  };
+  std::vector<Slot> slots_;
+  std::vector<std::size_t> used_;
   std::unordered_map<int, double> previous_;
 };
 

@@ -10,7 +10,8 @@
 namespace fitbench::scenes {
 
 PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) {
-  if (!(config.approach_m >= 0.0)) throw std::invalid_argument("approach_m must be >= 0");
+  if (!std::isfinite(config.approach_m) || config.approach_m <= -config.parts.hole_depth_m)
+    throw std::invalid_argument("approach_m must be above the floor of the hole (> -hole_depth_m)");
   if (!(config.peg_density_kg_m3 > 0.0)) throw std::invalid_argument("peg_density_kg_m3 must be > 0");
   if (config.penetration_every < 1) throw std::invalid_argument("penetration_every must be >= 1");
   parts_ = meshes::makePartPair(config.parts);

@@ -92,6 +92,10 @@ struct PartPairSpec {
   double nominal_mm = 20.0;
   Realization realization = Realization::kMid;
   std::uint64_t seed = 0;              // for kSampled
+  // Shifts of the realized sizes (µm) after the realization, e.g. to run a
+  // max-material pair at a few µm of clearance; the result must stay in its zone.
+  double peg_offset_um = 0.0;
+  double hole_offset_um = 0.0;
   double peg_length_m = 0.040;
   double hole_depth_m = 0.025;
   double peg_chamfer_m = 0.0005;

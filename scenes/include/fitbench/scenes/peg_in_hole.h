@@ -19,11 +19,15 @@
 namespace fitbench::scenes {
 
 struct PegInHoleConfig {
+  PegInHoleConfig() {
+    sim.loop.substeps = 1;         // 1 ms physics steps: see README, contact settings
+    sim.solver.iterations = 30;
+  }
   SimulationConfig sim;
   meshes::PartPairSpec parts;
   ContactSettings contact;
   Isometry3 X_WH = Isometry3(Eigen::Translation3d(-0.216, -0.340, 0.20));  // paper table I: x, y
-  double approach_m = 1e-3;         // initial tip height above the entry
+  double approach_m = 1e-3;         // initial tip height above the entry (negative: inside the hole)
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();   // initial lateral tip offset (world x, y)
   Eigen::Vector2d misalign_rad = Eigen::Vector2d::Zero();  // initial tilt about world x, y
   double peg_density_kg_m3 = 7850;  // steel

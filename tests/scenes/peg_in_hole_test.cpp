@@ -1,0 +1,149 @@
+// Peg-in-hole physics with the arm and the scripted driver: physical facts of
+// clearance and interference fits, rest, and jamming. The arm's joint friction is
+// off and its encoders exact here: these tests are about the contact, and the
+// scripted driver's µm-level hold assumes an exact model.
+#include <gtest/gtest.h>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include "fitbench/scenes/peg_in_hole.h"
+#include "test_support.h"
+
+namespace fitbench::scenes {
+namespace {
+
+PegInHoleConfig physicsConfig(const std::string& fit, meshes::Realization r = meshes::Realization::kMid) {
+  PegInHoleConfig cfg;
+  cfg.sim.arm.urdf_path = testing::pandaUrdf();
+  cfg.sim.arm.friction.enabled = false;
+  cfg.sim.encoders.counts_per_rev = 0.0;
+  cfg.parts.fit = fit;
+  cfg.parts.realization = r;
+  cfg.penetration_every = 1;
+  return cfg;
+}
+
+std::unique_ptr<controllers::Controller> driver(PegInHoleScene& scene, double push_N) {
+  registerSceneControllers();
+  controllers::Params p;
+  p.set("push_N", push_N);
+  p.set("point_offset_m", scene.parts().peg_geometry.length_m);
+  return controllers::ControllerRegistry::instance().create("scripted", p, scene.sim().controllerModel(), 1e-3);
+}
+
+void run(PegInHoleScene& scene, controllers::Controller& c, double seconds) {
+  for (int k = 0; k < static_cast<int>(seconds * 1000); ++k) ASSERT_EQ(scene.cycle(c), controllers::UpdateStatus::kOk);
+}
+
+struct ClearanceCase {
+  const char* fit;
+  meshes::Realization realization;
+  double peg_offset_um;
+};
+
+class ClearanceFit : public ::testing::TestWithParam<ClearanceCase> {};
+
+// A coaxial peg pushed with 20 N slides to the floor, and the deepest geometric
+// penetration stays below 10 % of the realized radial clearance.
+TEST_P(ClearanceFit, CoaxialPegSlidesToFullDepth) {
+  PegInHoleConfig cfg = physicsConfig(GetParam().fit, GetParam().realization);
+  cfg.parts.peg_offset_um = GetParam().peg_offset_um;
+  PegInHoleScene scene(cfg);
+  ASSERT_GT(scene.parts().radial_clearance_m, 0.0);
+  auto c = driver(scene, 20.0);
+  scene.sim().start(*c);
+  run(scene, *c, 2.0);
+  EXPECT_GT(scene.state().depth_m, scene.targetDepth_m() - 1e-6) << "stopped at " << scene.state().depth_m;
+  EXPECT_LT(scene.maxPenetration_m(), 0.1 * scene.parts().radial_clearance_m)
+      << "radial clearance " << scene.parts().radial_clearance_m;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fits, ClearanceFit,
+    ::testing::Values(ClearanceCase{"H7/h6", meshes::Realization::kMaxMaterial, -4.0},  // 2 µm radial clearance
+                      ClearanceCase{"H7/h6", meshes::Realization::kMid, 0.0},
+                      ClearanceCase{"H7/g6", meshes::Realization::kMid, 0.0}),
+    [](const auto& info) {
+      return std::string(info.param.fit[3] == 'h' ? "h6" : "g6") + (info.param.peg_offset_um != 0 ? "_tight" : "_mid");
+    });
+
+// An interference fit never enters beyond the chamfers, however long it is
+// pushed, the contact force balances the push, and penetration stays below 1 µm.
+TEST(PegInHole, InterferenceFitIsBlockedAtTheChamfer) {
+  for (const char* fit : {"H7/p6", "H7/s6"}) {
+    PegInHoleScene scene(physicsConfig(fit));
+    ASSERT_LT(scene.parts().radial_clearance_m, 0.0);
+    auto c = driver(scene, 20.0);
+    scene.sim().start(*c);
+    double max_depth = -1;
+    for (int k = 0; k < 3000; ++k) {
+      ASSERT_EQ(scene.cycle(*c), controllers::UpdateStatus::kOk);
+      max_depth = std::max(max_depth, scene.state().depth_m);
+    }
+    const double chamfers = scene.parts().peg_geometry.chamfer_m + scene.parts().hole_geometry.chamfer_m;
+    EXPECT_LT(max_depth, chamfers) << fit;
+    // Averaged over the last 100 cycles, the vertical contact force is the push.
+    Vector3 f = Vector3::Zero();
+    for (int k = 0; k < 100; ++k) {
+      scene.cycle(*c);
+      f += scene.state().contact_force_W / 100.0;
+    }
+    EXPECT_NEAR(f.z(), 20.0, 0.5) << fit;
+    EXPECT_LT(scene.maxPenetration_m(), 1e-6) << fit;
+  }
+}
+
+// The peg's weight only (payload unknown to the controller, no push): resting on
+// the floor, its kinetic energy does not grow and it does not rattle.
+TEST(PegInHole, RestingPegGainsNoEnergyAndDoesNotRattle) {
+  PegInHoleConfig cfg = physicsConfig("H7/h6");
+  cfg.sim.payload_known = false;
+  cfg.approach_m = -0.025 + 2e-6;  // start 2 µm above the floor
+  PegInHoleScene scene(cfg);
+  auto c = driver(scene, 0.0);
+  scene.sim().start(*c);
+  run(scene, *c, 0.5);  // settle
+  const int body = scene.sim().arm().sensorBulletLink();
+  auto kinetic = [&] {
+    const auto s = scene.sim().arm().bodyState(body);
+    const double m = scene.sim().arm().bodyMass(body);
+    const Matrix3 I = scene.sim().arm().bodyInertiaW(body);
+    return 0.5 * m * s.v_WCm_W.squaredNorm() + 0.5 * s.w_WC_W.dot(I * s.w_WC_W);
+  };
+  double ke_first = 0, ke_last = 0, lat_min = 1, lat_max = 0;
+  for (int k = 0; k < 5000; ++k) {
+    ASSERT_EQ(scene.cycle(*c), controllers::UpdateStatus::kOk);
+    const double ke = kinetic();
+    if (k < 500) ke_first = std::max(ke_first, ke);
+    if (k >= 4500) ke_last = std::max(ke_last, ke);
+    const Vector3 p = scene.X_HP().translation();
+    lat_min = std::min(lat_min, p.x() + p.y());
+    lat_max = std::max(lat_max, p.x() + p.y());
+  }
+  EXPECT_LE(ke_last, ke_first + 1e-12) << "kinetic energy grew at rest";
+  EXPECT_LT(lat_max - lat_min, 1e-6) << "lateral motion at rest";
+  EXPECT_GT(scene.state().depth_m, scene.targetDepth_m() - 1e-6);
+}
+
+// At rest on the floor, the contact force is the push plus the peg's weight (the
+// payload is unknown to the controller, so its weight is not compensated).
+TEST(PegInHole, ContactForceAtRestIsPushPlusWeight) {
+  PegInHoleConfig cfg = physicsConfig("H7/h6");
+  cfg.sim.payload_known = false;
+  cfg.approach_m = -0.025 + 0.2e-3;
+  PegInHoleScene scene(cfg);
+  auto c = driver(scene, 20.0);
+  scene.sim().start(*c);
+  run(scene, *c, 1.0);
+  Vector3 f = Vector3::Zero();
+  for (int k = 0; k < 200; ++k) {
+    scene.cycle(*c);
+    f += scene.state().contact_force_W / 200.0;
+  }
+  const double expected = 20.0 + scene.pegMass_kg() * 9.81;
+  EXPECT_NEAR(f.z(), expected, 0.01 * expected);
+  EXPECT_GT(scene.state().depth_m, scene.targetDepth_m() - 1e-6);
+}
+
+}  // namespace
+}  // namespace fitbench::scenes
