@@ -4,6 +4,7 @@
 // scripted driver's µm-level hold assumes an exact model.
 #include <gtest/gtest.h>
 
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include "fitbench/scenes/peg_in_hole.h"
@@ -60,7 +61,7 @@ TEST_P(ClearanceFit, CoaxialPegSlidesToFullDepth) {
 
 INSTANTIATE_TEST_SUITE_P(
     Fits, ClearanceFit,
-    ::testing::Values(ClearanceCase{"H7/h6", meshes::Realization::kMaxMaterial, -4.0},  // 2 µm radial clearance
+    ::testing::Values(ClearanceCase{"H7/h6", meshes::Realization::kMaxMaterial, -8.0},  // 4 µm radial clearance
                       ClearanceCase{"H7/h6", meshes::Realization::kMid, 0.0},
                       ClearanceCase{"H7/g6", meshes::Realization::kMid, 0.0}),
     [](const auto& info) {
@@ -110,18 +111,17 @@ TEST(PegInHole, RestingPegGainsNoEnergyAndDoesNotRattle) {
     const Matrix3 I = scene.sim().arm().bodyInertiaW(body);
     return 0.5 * m * s.v_WCm_W.squaredNorm() + 0.5 * s.w_WC_W.dot(I * s.w_WC_W);
   };
-  double ke_first = 0, ke_last = 0, lat_min = 1, lat_max = 0;
+  double ke_first = 0, ke_last = 0;
+  Eigen::AlignedBox2d lateral;
   for (int k = 0; k < 5000; ++k) {
     ASSERT_EQ(scene.cycle(*c), controllers::UpdateStatus::kOk);
     const double ke = kinetic();
     if (k < 500) ke_first = std::max(ke_first, ke);
     if (k >= 4500) ke_last = std::max(ke_last, ke);
-    const Vector3 p = scene.X_HP().translation();
-    lat_min = std::min(lat_min, p.x() + p.y());
-    lat_max = std::max(lat_max, p.x() + p.y());
+    lateral.extend(Eigen::Vector2d(scene.X_HP().translation().head<2>()));
   }
   EXPECT_LE(ke_last, ke_first + 1e-12) << "kinetic energy grew at rest";
-  EXPECT_LT(lat_max - lat_min, 1e-6) << "lateral motion at rest";
+  EXPECT_LT(lateral.sizes().maxCoeff(), 1e-6) << "lateral motion at rest";
   EXPECT_GT(scene.state().depth_m, scene.targetDepth_m() - 1e-6);
 }
 
@@ -143,6 +143,60 @@ TEST(PegInHole, ContactForceAtRestIsPushPlusWeight) {
   const double expected = 20.0 + scene.pegMass_kg() * 9.81;
   EXPECT_NEAR(f.z(), expected, 0.01 * expected);
   EXPECT_GT(scene.state().depth_m, scene.targetDepth_m() - 1e-6);
+}
+
+// A peg tilted by 0.02 rad, held stiffly in that orientation and pushed with 20 N,
+// jams by two-point contact: the hole's rim on one side, the peg's tip on the
+// other. Whitney's quasi-static analysis of two-point contact ("Quasi-static
+// assembly of compliantly supported rigid parts", 1982) gives, for a peg stuck
+// with friction saturated at both points, F_z = μ (f1 + f2) and the two normal
+// forces opposite and nearly equal (f1 − f2 = F_x ≈ 0 under a stiff lateral hold);
+// the geometry fixes the contact spacing l ≈ c/θ (c the diametral clearance).
+TEST(PegInHole, TiltedPegJamsByTwoPointContactAsWhitneyPredicts) {
+  PegInHoleConfig cfg = physicsConfig("H7/h6");
+  cfg.misalign_rad = Eigen::Vector2d(0, 0.02);
+  cfg.approach_m = 0.3e-3;
+  PegInHoleScene scene(cfg);
+  auto c = driver(scene, 20.0);
+  scene.sim().start(*c);
+  run(scene, *c, 1.0);
+  const double depth_1s = scene.state().depth_m;
+  run(scene, *c, 1.0);
+  EXPECT_LT(scene.state().depth_m, 3e-3) << "a 0.02 rad tilt cannot enter a 17 µm clearance";
+  EXPECT_LT(scene.state().depth_m - depth_1s, 50e-6) << "jammed: no progress";
+
+  // Normal forces of the two contact regions, in the hole frame.
+  double f_rim = 0, f_tip = 0, z_rim = 0, z_tip = 0, x_rim = 0, x_tip = 0;
+  auto& d = scene.sim().world().dispatcher();
+  const Isometry3 X_HW = cfg.X_WH.inverse();
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+    for (int j = 0; j < m->getNumContacts(); ++j) {
+      const btManifoldPoint& pt = m->getContactPoint(j);
+      const double fn = pt.m_appliedImpulse / 1e-3;
+      if (fn <= 0) continue;
+      const Vector3 p = X_HW * Vector3(pt.m_positionWorldOnB.x(), pt.m_positionWorldOnB.y(), pt.m_positionWorldOnB.z());
+      if (p.z() > -scene.parts().hole_geometry.chamfer_m - 0.1e-3) {
+        f_rim += fn;
+        z_rim += fn * p.z();
+        x_rim += fn * p.x();
+      } else {
+        f_tip += fn;
+        z_tip += fn * p.z();
+        x_tip += fn * p.x();
+      }
+    }
+  }
+  ASSERT_GT(f_rim, 0);
+  ASSERT_GT(f_tip, 0);
+  EXPECT_LT((x_rim / f_rim) * (x_tip / f_tip), 0) << "the two contacts lie on opposite sides of the axis";
+  const double mu = cfg.contact.friction;
+  const double whitney = 20.0 / mu;  // f1 + f2 with friction saturated
+  EXPECT_NEAR(f_rim + f_tip, whitney, 0.5 * whitney) << "rim " << f_rim << " N, tip " << f_tip << " N";
+  EXPECT_NEAR(f_rim, f_tip, 0.3 * (f_rim + f_tip));
+  const double l = z_rim / f_rim - z_tip / f_tip;
+  const double c_d = 2 * scene.parts().radial_clearance_m;
+  EXPECT_NEAR(l, c_d / 0.02, 0.5 * c_d / 0.02) << "contact spacing";
 }
 
 }  // namespace

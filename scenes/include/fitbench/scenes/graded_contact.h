@@ -37,7 +37,7 @@ struct ContactSettings {
   double sample_spacing_around_m = 2.0e-3;  // around rims and across faces
   double sample_spacing_along_m = 5.0e-3;   // along bands between rims (e.g. the peg's side)
   double threshold_m = 50e-6;               // processing threshold (speculative beyond 0)
-  int max_contacts = 12;
+  int max_contacts = 24;
   double reduction_cell_m = 2.0e-3;
   // Farthest-point selection score: spread minus depth_weight × distance, so a
   // contact 10 µm nearer counts like one 1 mm farther from those chosen.

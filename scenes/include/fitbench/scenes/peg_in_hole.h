@@ -22,6 +22,7 @@ struct PegInHoleConfig {
   PegInHoleConfig() {
     sim.loop.substeps = 1;         // 1 ms physics steps: see README, contact settings
     sim.solver.iterations = 30;
+    sim.solver.erp = 0.5;          // measured: halves interference penetration vs 0.2 (README)
   }
   SimulationConfig sim;
   meshes::PartPairSpec parts;
