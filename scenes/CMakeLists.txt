@@ -7,7 +7,8 @@ add_library(fitbench_scenes
   src/graded_contact.cpp
   src/ik.cpp
   src/peg_in_hole.cpp
-  src/scripted.cpp)
+  src/scripted.cpp
+  src/scene_file.cpp)
 add_library(fitbench::scenes ALIAS fitbench_scenes)
 target_include_directories(fitbench_scenes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -1,7 +1,9 @@
 // fitbench: the command-line entry point. Exit codes: 0 success, 1 runtime
 // failure, 2 usage error (bad option, file or value).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <fstream>
 #include <algorithm>
 #include <chrono>
@@ -10,6 +12,7 @@
 #include <numeric>
 #include <string>
 
+#include "fitbench/bench/episode.h"
 #include "fitbench/controllers/controller.h"
 #include "fitbench/meshes/iso286.h"
 #include "fitbench/meshes/mesh_io.h"
@@ -182,6 +185,51 @@ int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, co
   return 0;
 }
 
+Eigen::Vector2d pair(const std::string& text, const std::string& option) {
+  double a, b;
+  char comma, rest;
+  std::istringstream in(text);
+  if (!(in >> a >> comma >> b) || comma != ',' || (in >> rest) || !std::isfinite(a) || !std::isfinite(b))
+    throw UsageError(option + ": expected two numbers A,B, got '" + text + "'");
+  return {a, b};
+}
+
+int runEpisodeCommand(bench::EpisodeOptions opt, const std::string& misalign, const std::string& offset, bool json) {
+  if (!misalign.empty()) {
+    opt.has_misalign = true;
+    opt.misalign_rad = pair(misalign, "--misalign-rad");
+  }
+  if (!offset.empty()) {
+    opt.has_offset = true;
+    opt.offset_m = pair(offset, "--offset-m");
+  }
+  bench::EpisodeResult r;
+  try {
+    r = bench::runEpisode(opt);
+  } catch (const scenes::SceneError& e) {
+    throw UsageError(e.what());
+  } catch (const controllers::ConfigError& e) {
+    throw UsageError(e.what());
+  } catch (const meshes::FitError& e) {
+    throw UsageError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (json) {
+    std::printf("%s\n", r.toJson().c_str());
+    return 0;
+  }
+  std::printf("episode: %s on %s, %s\n", opt.controller.c_str(), opt.scene.c_str(), r.outcome.c_str());
+  std::printf("  depth %.4f mm (max %.4f, target %.4f), radial clearance %.2f um\n", r.depth_m * 1e3,
+              r.max_depth_m * 1e3, r.target_depth_m * 1e3, r.radial_clearance_m * 1e6);
+  std::printf("  peak |F| %.2f N, |T| %.3f N m, max penetration %.3f um\n", r.peak_force_N, r.peak_torque_Nm,
+              r.max_penetration_m * 1e6);
+  std::printf("  %.3f s simulated in %.3f s (rtf %.1f); update latency p50 %.1f us, p99 %.1f us, max %.1f us, over 1 ms: %ld\n",
+              r.sim_time_s, r.wall_time_s, r.rtf, r.latency_p50_us, r.latency_p99_us, r.latency_max_us,
+              r.over_budget);
+  return 0;
+}
+
 int listControllers() {
   const auto& reg = controllers::ControllerRegistry::instance();
   for (const auto& name : reg.names()) {
@@ -241,6 +289,24 @@ int main(int argc, char** argv) {
   mesh->add_option("--seed", mesh_spec.seed, "seed for --realization sampled")->capture_default_str();
   mesh->add_option("--format", mesh_formats, "stl, obj, glb (repeatable)")->delimiter(',');
 
+  auto* episode = app.add_subcommand("episode", "Run one episode of a scene with a controller and print its result");
+  bench::EpisodeOptions ep;
+  std::string ep_misalign, ep_offset, ep_realization_unused;
+  std::vector<std::string> ep_params;
+  bool ep_json = false;
+  episode->add_option("--scene", ep.scene, "scene name (scenes/NAME.yaml) or path")->capture_default_str();
+  episode->add_option("--fit", ep.fit, "ISO 286 fit (default: the scene's)");
+  episode->add_option("--diameter", ep.diameter_mm, "nominal size in mm (default: the scene's)");
+  episode->add_option("--controller", ep.controller, "registered controller (see `fitbench controllers`)")
+      ->capture_default_str();
+  episode->add_option("--param", ep_params, "controller parameter KEY=VALUE[,VALUE...] (repeatable)");
+  episode->add_option("--seed", ep.seed, "seed of the part realization and sensor noise")->capture_default_str();
+  episode->add_option("--misalign-rad", ep_misalign, "initial tilt WX,WY about world x, y [rad]");
+  episode->add_option("--offset-m", ep_offset, "initial lateral tip offset DX,DY [m]");
+  episode->add_option("--time-limit", ep.time_limit_s, "simulated seconds")->capture_default_str();
+  episode->add_option("--trace", ep.trace_csv, "write a per-cycle trace to this CSV file");
+  episode->add_flag("--json", ep_json, "print exactly one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -250,6 +316,10 @@ int main(int argc, char** argv) {
     if (*demo) return runDemo(controller, parseParams(demo_params), duration, substeps, urdf, !no_friction);
     if (*ctrls) return listControllers();
     if (*fit) return printFit(designation, nominal_mm, fit_json);
+    if (*episode) {
+      ep.params = parseParams(ep_params);
+      return runEpisodeCommand(ep, ep_misalign, ep_offset, ep_json);
+    }
     if (*mesh) {
       try {
         mesh_spec.shape = meshes::parsePairShape(mesh_shape);

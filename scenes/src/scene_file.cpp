@@ -1,0 +1,223 @@
+#include "fitbench/scenes/scene_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <yaml-cpp/yaml.h>
+
+namespace fitbench::scenes {
+
+namespace {
+
+// The value at map[key], or an undefined node when the map or the key is absent
+// (const access: never inserts).
+YAML::Node child(const YAML::Node& map, const std::string& key) {
+  if (!map.IsDefined() || !map.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& m = map;
+  return m[key];
+}
+
+struct Reader {
+  std::string file;
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
+    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+    throw SceneError(file + ":" + std::to_string(line) + ": " + key + ": " + what);
+  }
+  void known(const YAML::Node& map, const std::string& prefix, const std::set<std::string>& keys) const {
+    if (!map.IsDefined() || map.IsNull()) return;
+    if (!map.IsMap()) fail(map, prefix, "expected a mapping");
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (!keys.count(k)) {
+        std::string list;
+        for (const auto& x : keys) list += (list.empty() ? "" : ", ") + x;
+        fail(kv.first, prefix.empty() ? k : prefix + "." + k, "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+  double number(const YAML::Node& map, const std::string& prefix, const std::string& key, double def,
+                bool positive = false, bool non_negative = false) const {
+    const YAML::Node n = child(map, key);
+    if (!n.IsDefined() || n.IsNull()) return def;
+    double v;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, prefix + "." + key, "expected a number, got '" + n.as<std::string>("?") + "'");
+    }
+    if (!std::isfinite(v)) fail(n, prefix + "." + key, "must be finite");
+    if (positive && !(v > 0)) fail(n, prefix + "." + key, "must be > 0, got " + n.as<std::string>());
+    if (non_negative && v < 0) fail(n, prefix + "." + key, "must be >= 0, got " + n.as<std::string>());
+    return v;
+  }
+  bool flag(const YAML::Node& map, const std::string& prefix, const std::string& key, bool def) const {
+    const YAML::Node n = child(map, key);
+    if (!n.IsDefined() || n.IsNull()) return def;
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, prefix + "." + key, "expected true or false");
+    }
+  }
+  std::string text(const YAML::Node& map, const std::string& prefix, const std::string& key,
+                   const std::string& def) const {
+    const YAML::Node n = child(map, key);
+    if (!n.IsDefined() || n.IsNull()) return def;
+    if (!n.IsScalar()) fail(n, prefix + "." + key, "expected a string");
+    return n.as<std::string>();
+  }
+  Eigen::VectorXd vec(const YAML::Node& map, const std::string& prefix, const std::string& key,
+                      const Eigen::VectorXd& def, bool non_negative = false) const {
+    const YAML::Node n = child(map, key);
+    if (!n.IsDefined() || n.IsNull()) return def;
+    if (!n.IsSequence() || static_cast<long>(n.size()) != def.size())
+      fail(n, prefix + "." + key, "expected a list of " + std::to_string(def.size()) + " numbers");
+    Eigen::VectorXd v(def.size());
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      try {
+        v(static_cast<long>(i)) = n[i].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(n[i], prefix + "." + key + "[" + std::to_string(i) + "]", "expected a number");
+      }
+      if (!std::isfinite(v(static_cast<long>(i))) || (non_negative && v(static_cast<long>(i)) < 0))
+        fail(n[i], prefix + "." + key + "[" + std::to_string(i) + "]",
+             non_negative ? "must be finite and >= 0" : "must be finite");
+    }
+    return v;
+  }
+};
+
+Isometry3 pose(const Eigen::VectorXd& xyz, const Eigen::VectorXd& rpy) {
+  Isometry3 X = Isometry3::Identity();
+  X.linear() = (Eigen::AngleAxisd(rpy(2), Vector3::UnitZ()) * Eigen::AngleAxisd(rpy(1), Vector3::UnitY()) *
+                Eigen::AngleAxisd(rpy(0), Vector3::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = xyz;
+  return X;
+}
+
+}  // namespace
+
+std::string sceneDirectory() { return std::string(FITBENCH_DATA_DIR) + "/scenes"; }
+
+std::string scenePath(const std::string& name) {
+  namespace fs = std::filesystem;
+  if (fs::exists(name)) return name;
+  const fs::path p = fs::path(sceneDirectory()) / (name + ".yaml");
+  if (fs::exists(p)) return p.string();
+  std::string list;
+  for (const auto& e : fs::directory_iterator(sceneDirectory()))
+    if (e.path().extension() == ".yaml") list += (list.empty() ? "" : ", ") + e.path().stem().string();
+  throw SceneError("unknown scene '" + name + "' (no such file, and not one of: " + list + ")");
+}
+
+PegInHoleConfig loadPegInHoleScene(const std::string& path) {
+  Reader r{path};
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw SceneError(path + ": cannot open scene file");
+  } catch (const YAML::Exception& e) {
+    throw SceneError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw SceneError(path + ":1: expected a mapping at the top level");
+  r.known(root, "", {"robot", "fixture", "parts", "contact", "start", "physics", "sensor", "encoders"});
+  PegInHoleConfig c;
+  const auto dir = std::filesystem::path(path).parent_path();
+
+  const YAML::Node robot = child(root, "robot");
+  r.known(robot, "robot", {"urdf", "base_xyz", "base_rpy", "joint_friction", "payload_known"});
+  const std::string urdf = r.text(robot, "robot", "urdf", "robots/panda_ft.urdf");
+  c.sim.arm.urdf_path = std::filesystem::path(urdf).is_absolute() ? urdf : (dir / urdf).string();
+  if (!std::filesystem::exists(c.sim.arm.urdf_path))
+    r.fail(child(robot, "urdf").IsDefined() ? child(robot, "urdf") : root, "robot.urdf", "no such file '" + c.sim.arm.urdf_path + "'");
+  c.sim.arm.X_WB = pose(r.vec(robot, "robot", "base_xyz", Eigen::Vector3d::Zero()),
+                        r.vec(robot, "robot", "base_rpy", Eigen::Vector3d::Zero()));
+  c.sim.arm.friction.enabled = r.flag(robot, "robot", "joint_friction", true);
+  c.sim.payload_known = r.flag(robot, "robot", "payload_known", true);
+
+  const YAML::Node fixture = child(root, "fixture");
+  r.known(fixture, "fixture", {"hole_xyz", "hole_rpy"});
+  c.X_WH = pose(r.vec(fixture, "fixture", "hole_xyz", Eigen::Vector3d(-0.216, -0.340, 0.20)),
+                r.vec(fixture, "fixture", "hole_rpy", Eigen::Vector3d::Zero()));
+
+  const YAML::Node parts = child(root, "parts");
+  r.known(parts, "parts",
+          {"shape", "fit", "nominal_mm", "realization", "seed", "peg_length_m", "hole_depth_m", "peg_chamfer_m",
+           "hole_chamfer_m", "block_width_m", "block_height_m", "peg_density_kg_m3", "peg_offset_um",
+           "hole_offset_um"});
+  auto& p = c.parts;
+  try {
+    p.shape = meshes::parsePairShape(r.text(parts, "parts", "shape", "round"));
+  } catch (const meshes::FitError& e) {
+    r.fail(child(parts, "shape"), "parts.shape", e.what());
+  }
+  p.fit = r.text(parts, "parts", "fit", "H7/h6");
+  p.nominal_mm = r.number(parts, "parts", "nominal_mm", 20, true);
+  try {
+    meshes::evaluateFit(p.fit, p.nominal_mm);
+  } catch (const meshes::FitError& e) {
+    r.fail(child(parts, "fit").IsDefined() ? child(parts, "fit") : root, "parts.fit", e.what());
+  }
+  try {
+    p.realization = meshes::parseRealization(r.text(parts, "parts", "realization", "mid"));
+  } catch (const meshes::FitError& e) {
+    r.fail(child(parts, "realization"), "parts.realization", e.what());
+  }
+  p.seed = static_cast<std::uint64_t>(r.number(parts, "parts", "seed", 0, false, true));
+  p.peg_length_m = r.number(parts, "parts", "peg_length_m", p.peg_length_m, true);
+  p.hole_depth_m = r.number(parts, "parts", "hole_depth_m", p.hole_depth_m, true);
+  p.peg_chamfer_m = r.number(parts, "parts", "peg_chamfer_m", p.peg_chamfer_m, true);
+  p.hole_chamfer_m = r.number(parts, "parts", "hole_chamfer_m", p.hole_chamfer_m, true);
+  p.block_width_m = r.number(parts, "parts", "block_width_m", p.block_width_m, true);
+  p.block_height_m = r.number(parts, "parts", "block_height_m", p.block_height_m, true);
+  p.peg_offset_um = r.number(parts, "parts", "peg_offset_um", 0);
+  p.hole_offset_um = r.number(parts, "parts", "hole_offset_um", 0);
+  c.peg_density_kg_m3 = r.number(parts, "parts", "peg_density_kg_m3", c.peg_density_kg_m3, true);
+
+  const YAML::Node contact = child(root, "contact");
+  r.known(contact, "contact",
+          {"friction", "restitution", "threshold_m", "max_contacts", "sample_spacing_around_m",
+           "sample_spacing_along_m"});
+  c.contact.friction = r.number(contact, "contact", "friction", c.contact.friction, false, true);
+  c.contact.restitution = r.number(contact, "contact", "restitution", c.contact.restitution, false, true);
+  c.contact.threshold_m = r.number(contact, "contact", "threshold_m", c.contact.threshold_m, true);
+  c.contact.max_contacts = static_cast<int>(r.number(contact, "contact", "max_contacts", c.contact.max_contacts, true));
+  c.contact.sample_spacing_around_m =
+      r.number(contact, "contact", "sample_spacing_around_m", c.contact.sample_spacing_around_m, true);
+  c.contact.sample_spacing_along_m =
+      r.number(contact, "contact", "sample_spacing_along_m", c.contact.sample_spacing_along_m, true);
+
+  const YAML::Node start = child(root, "start");
+  r.known(start, "start", {"approach_m", "offset_m", "misalign_rad"});
+  c.approach_m = r.number(start, "start", "approach_m", c.approach_m);
+  c.offset_m = r.vec(start, "start", "offset_m", Eigen::Vector2d::Zero());
+  c.misalign_rad = r.vec(start, "start", "misalign_rad", Eigen::Vector2d(0.02, 0.02));
+
+  const YAML::Node physics = child(root, "physics");
+  r.known(physics, "physics", {"substeps", "solver_iterations", "erp", "actuation_delay"});
+  c.sim.loop.substeps = static_cast<int>(r.number(physics, "physics", "substeps", c.sim.loop.substeps, true));
+  c.sim.solver.iterations =
+      static_cast<int>(r.number(physics, "physics", "solver_iterations", c.sim.solver.iterations, true));
+  c.sim.solver.erp = r.number(physics, "physics", "erp", c.sim.solver.erp, true);
+  c.sim.loop.actuation_delay = r.flag(physics, "physics", "actuation_delay", false);
+
+  const YAML::Node sensor = child(root, "sensor");
+  r.known(sensor, "sensor", {"sample_rate_hz", "lowpass_cutoff_hz", "noise_sigma", "bias", "resolution", "seed"});
+  c.sim.ft.sample_rate_hz = r.number(sensor, "sensor", "sample_rate_hz", 1000, true);
+  c.sim.ft.lowpass_cutoff_hz = r.number(sensor, "sensor", "lowpass_cutoff_hz", 0, false, true);
+  c.sim.ft.noise_sigma = r.vec(sensor, "sensor", "noise_sigma", Vector6::Zero(), true);
+  c.sim.ft.bias = r.vec(sensor, "sensor", "bias", Vector6::Zero());
+  c.sim.ft.resolution = r.vec(sensor, "sensor", "resolution", Vector6::Zero(), true);
+  c.sim.ft.seed = static_cast<std::uint64_t>(r.number(sensor, "sensor", "seed", 1, false, true));
+
+  const YAML::Node enc = child(root, "encoders");
+  r.known(enc, "encoders", {"counts_per_rev"});
+  c.sim.encoders.counts_per_rev = r.number(enc, "encoders", "counts_per_rev", 524288, false, true);
+  return c;
+}
+
+}  // namespace fitbench::scenes

@@ -1,0 +1,82 @@
+// Scene files: the shipped scene loads; bad fields are rejected naming file, line
+// and key; and an episode's result is well formed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "fitbench/bench/episode.h"
+#include "fitbench/scenes/scene_file.h"
+
+namespace fitbench::scenes {
+namespace {
+
+std::string writeScene(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "fitbench_scene_test";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(SceneFile, ShippedSceneLoadsWithItsDefaults) {
+  const PegInHoleConfig c = loadPegInHoleScene(scenePath("peg_in_hole"));
+  EXPECT_EQ(c.parts.fit, "H7/h6");
+  EXPECT_EQ(c.parts.nominal_mm, 20.0);
+  EXPECT_NEAR(c.X_WH.translation().x(), -0.216, 1e-12);
+  EXPECT_NEAR(c.X_WH.translation().y(), -0.340, 1e-12);
+  EXPECT_NEAR(c.misalign_rad.x(), 0.02, 1e-12);
+  EXPECT_NEAR(c.contact.friction, 0.57, 1e-12);
+  EXPECT_TRUE(std::filesystem::exists(c.sim.arm.urdf_path));
+}
+
+void expectError(const std::string& yaml, const std::string& key, const std::string& line) {
+  const std::string path = writeScene("bad.yaml", yaml);
+  try {
+    loadPegInHoleScene(path);
+    ADD_FAILURE() << "accepted: " << yaml;
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path + ":" + line), std::string::npos) << msg;
+    EXPECT_NE(msg.find(key), std::string::npos) << msg;
+  }
+}
+
+TEST(SceneFile, BadFieldsAreRejectedNamingFileLineAndKey) {
+  const std::string urdf = std::string(FITBENCH_DATA_DIR) + "/scenes/robots/panda_ft.urdf";
+  const std::string robot = "robot:\n  urdf: " + urdf + "\n";
+  expectError(robot + "parts:\n  fit: Q7/h6\n", "parts.fit", "4");
+  expectError(robot + "parts:\n  nominal_mm: -20\n", "parts.nominal_mm", "4");
+  expectError(robot + "contact:\n  friction: abc\n", "contact.friction", "4");
+  expectError(robot + "start:\n  misalign_rad: [0.02]\n", "start.misalign_rad", "4");
+  expectError(robot + "sensor:\n  noise_sigma: [0, 0, 0, 0, 0, .nan]\n", "sensor.noise_sigma[5]", "4");
+  expectError(robot + "parts:\n  colour: red\n", "parts.colour", "4");
+  expectError(robot + "physics: {substeps: 0}\n", "physics.substeps", "3");
+  expectError("robot:\n  urdf: missing.urdf\n", "robot.urdf", "2");
+  expectError("robot: [1, 2\n", "invalid YAML", "");
+  EXPECT_THROW(scenePath("no_such_scene"), SceneError);
+}
+
+TEST(Episode, ResultIsWellFormedAndDeterministic) {
+  bench::EpisodeOptions o;
+  o.controller = "pd_l";
+  o.time_limit_s = 0.05;
+  const bench::EpisodeResult a = bench::runEpisode(o);
+  const bench::EpisodeResult b = bench::runEpisode(o);
+  for (const char* k : {"\"outcome\"", "\"success\"", "\"depth_m\"", "\"max_depth_m\"", "\"target_depth_m\"",
+                        "\"peak_force_N\"", "\"peak_torque_Nm\"", "\"max_penetration_m\"", "\"sim_time_s\"",
+                        "\"wall_time_s\"", "\"rtf\"", "\"latency_us\"", "\"p50\"", "\"p99\"", "\"max\"",
+                        "\"over_budget\""})
+    EXPECT_NE(a.toJson().find(k), std::string::npos) << k;
+  EXPECT_EQ(a.outcome, b.outcome);
+  EXPECT_EQ(a.depth_m, b.depth_m);
+  EXPECT_EQ(a.peak_force_N, b.peak_force_N);
+  o.controller = "no_such";
+  EXPECT_THROW(bench::runEpisode(o), controllers::ConfigError);
+  o.controller = "pd_l";
+  o.fit = "H7/q6";
+  EXPECT_THROW(bench::runEpisode(o), meshes::FitError);
+}
+
+}  // namespace
+}  // namespace fitbench::scenes
