@@ -156,7 +156,25 @@ Profile cavityProfile(bool square, double half, double depth, double chamfer) {
                  {true, true, true, false, false, false});
 }
 
-class Peg final : public Part {
+// A part whose surface is a ring stack: mesh, samples (normals from the exact
+// distance) and tessellation error come from the stack.
+class StackedPart : public Part {
+ public:
+  TriangleMesh mesh() const override { return stack_.mesh(); }
+  std::vector<SurfacePoint> surfaceSamples(double around, double along) const override {
+    return stack_.samples(around, along, [this](const Vector3& p) {
+      Vector3 n;
+      signedDistance(p, &n);
+      return n;
+    });
+  }
+  double tessellationError_m() const override { return stack_.sagitta(); }
+
+ protected:
+  RingStack stack_;
+};
+
+class Peg final : public StackedPart {
  public:
   Peg(bool square, const PegGeometry& g, int segments)
       : square_(square), g_(g), profile_(pegProfile(square, g.size_m / 2, g.length_m, g.chamfer_m)) {
@@ -171,15 +189,6 @@ class Peg final : public Part {
   double signedDistance(const Vector3& p, Vector3* g) const override {
     return square_ ? squareDistance(profile_, p, g) : revolvedDistance(profile_, p, g);
   }
-  TriangleMesh mesh() const override { return stack_.mesh(); }
-  std::vector<SurfacePoint> surfaceSamples(double around, double along) const override {
-    return stack_.samples(around, along, [this](const Vector3& p) {
-      Vector3 n;
-      signedDistance(p, &n);
-      return n;
-    });
-  }
-  double tessellationError_m() const override { return stack_.sagitta(); }
   Eigen::AlignedBox3d bounds() const override {
     const double h = g_.size_m / 2;
     return {Vector3(-h, -h, 0), Vector3(h, h, g_.length_m)};
@@ -189,10 +198,9 @@ class Peg final : public Part {
   bool square_;
   PegGeometry g_;
   Profile profile_;
-  RingStack stack_;
 };
 
-class HoleBlock final : public Part {
+class HoleBlock final : public StackedPart {
  public:
   HoleBlock(bool square, const HoleGeometry& g, int segments)
       : square_(square), g_(g), cavity_(cavityProfile(square, g.size_m / 2, g.depth_m, g.chamfer_m)) {
@@ -238,15 +246,6 @@ class HoleBlock final : public Part {
     if (g) *g = -g_cav;
     return -d_cav;
   }
-  TriangleMesh mesh() const override { return stack_.mesh(); }
-  std::vector<SurfacePoint> surfaceSamples(double around, double along) const override {
-    return stack_.samples(around, along, [this](const Vector3& p) {
-      Vector3 n;
-      signedDistance(p, &n);
-      return n;
-    });
-  }
-  double tessellationError_m() const override { return stack_.sagitta(); }
   Eigen::AlignedBox3d bounds() const override {
     const double W = g_.block_width_m / 2;
     return {Vector3(-W, -W, -g_.block_height_m), Vector3(W, W, 0)};
@@ -256,7 +255,6 @@ class HoleBlock final : public Part {
   bool square_;
   HoleGeometry g_;
   Profile cavity_;
-  RingStack stack_;
 };
 
 }  // namespace

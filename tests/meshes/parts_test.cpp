@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+
+#include "fcl_support.h"
 #include <filesystem>
 
 #include "fitbench/meshes/mesh_io.h"
@@ -21,16 +23,7 @@ PartPair pair(PairShape shape, const std::string& fit, Realization r = Realizati
   return makePartPair(s);
 }
 
-std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> toFcl(const TriangleMesh& m) {
-  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  std::vector<fcl::Vector3d> v(m.vertices.begin(), m.vertices.end());
-  std::vector<fcl::Triangle> t;
-  for (const auto& tri : m.triangles) t.emplace_back(tri[0], tri[1], tri[2]);
-  model->beginModel();
-  model->addSubModel(v, t);
-  model->endModel();
-  return model;
-}
+using testing::toFcl;
 
 // The peg, coaxial, its tip half-way down the hole: pose of P in H.
 Eigen::Isometry3d halfInserted(const PartPair& pp) {

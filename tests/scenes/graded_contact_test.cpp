@@ -7,6 +7,8 @@
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "fcl_support.h"
+
 #include "fitbench/scenes/physics_world.h"
 
 namespace fitbench::scenes {
@@ -15,16 +17,7 @@ namespace {
 using controllers::Isometry3;
 using controllers::Vector3;
 
-std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> toFcl(const meshes::TriangleMesh& m) {
-  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  std::vector<fcl::Vector3d> v(m.vertices.begin(), m.vertices.end());
-  std::vector<fcl::Triangle> t;
-  for (const auto& tri : m.triangles) t.emplace_back(tri[0], tri[1], tri[2]);
-  model->beginModel();
-  model->addSubModel(v, t);
-  model->endModel();
-  return model;
-}
+using testing::toFcl;
 
 struct Pose {
   double offset_x_m, tilt_y_rad, tip_z_m;
