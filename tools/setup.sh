@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev                        # linear algebra
   liborocos-kdl-dev libkdl-parser-dev  # robot dynamics for the controllers
   liburdfdom-dev liburdfdom-headers-dev
-  libfcl-dev libassimp-dev             # distance queries, mesh I/O
+  libfcl-dev libassimp-dev zlib1g-dev  # distance queries, mesh I/O (assimp links libz.so)
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libsqlite3-dev
 )
