@@ -14,3 +14,8 @@ add_executable(fitbench_microbench microbench/model_bench.cpp microbench/parts_b
 target_link_libraries(fitbench_microbench PRIVATE fitbench::scenes fitbench::controllers benchmark::benchmark
                       fitbench_warnings)
 set_target_properties(fitbench_microbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Side-by-side comparison with stock Bullet contact (not a test; prints a table).
+add_executable(fitbench_stock_baseline src/stock_baseline.cpp)
+target_link_libraries(fitbench_stock_baseline PRIVATE fitbench::scenes fitbench_warnings)
+set_target_properties(fitbench_stock_baseline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
