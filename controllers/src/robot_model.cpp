@@ -153,6 +153,7 @@ RobotModelData::RobotModelData(const RobotModel::Impl& impl)
   X_BT.setIdentity();
   X_BS.setIdentity();
   Lambda.setZero();
+  Minv_Jt.setZero();
 }
 
 std::unique_ptr<RobotModelData> RobotModel::createData() const {
@@ -192,7 +193,7 @@ bool RobotModel::compute(const Vector7& q_rad, const Vector7& qd_rad_s, RobotMod
     ok = ok && w.fk.JntToCart(w.q, f, impl_->sensor_segment + 1) >= 0;
     d.X_BS = toEigen(f);
   }
-  if ((what & kLambda) == kLambda) d.Lambda = taskSpaceInertia(d.M, d.J);
+  if ((what & kLambda) == kLambda) d.Lambda = taskSpaceInertia(d.M, d.J, &d.Minv_Jt);
   return ok;
 }
 
@@ -201,9 +202,10 @@ const RobotModelOptions& RobotModel::options() const { return impl_->options; }
 double RobotModel::sensedMass_kg() const { return impl_->sensed_mass; }
 Vector3 RobotModel::sensedCom_S() const { return impl_->sensed_com_S; }
 
-Matrix6 taskSpaceInertia(const Matrix7& M, const Jacobian& J) {
+Matrix6 taskSpaceInertia(const Matrix7& M, const Jacobian& J, Eigen::Matrix<double, kNumJoints, 6>* Minv_Jt_out) {
   const Eigen::LLT<Matrix7> llt_M(M);
   const Eigen::Matrix<double, kNumJoints, 6> Minv_Jt = llt_M.solve(J.transpose());
+  if (Minv_Jt_out) *Minv_Jt_out = Minv_Jt;
   const Matrix6 A = J * Minv_Jt;  // J M⁻¹ Jᵀ
   const Eigen::LLT<Matrix6> llt_A(A);
   return llt_A.solve(Matrix6::Identity());

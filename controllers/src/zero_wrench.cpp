@@ -1,6 +1,5 @@
 #include "fitbench/controllers/zero_wrench.h"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "builtin.h"
@@ -172,9 +171,7 @@ class ZeroWrenchController final : public Controller {
     Vector6 F_B = Rb * F_K;
     if (law_.config().compensate_jdot_qdot) F_B -= data_->Lambda * data_->Jdot_qdot;
     // Dynamically consistent null space: Nᵀ = I − Jᵀ Λ J M⁻¹.
-    const Eigen::LLT<Matrix7> llt(data_->M);
-    const Eigen::Matrix<double, 6, kNumJoints> LJMinv = data_->Lambda * llt.solve(data_->J.transpose()).transpose();
-    const Matrix7 Nt = Matrix7::Identity() - data_->J.transpose() * LJMinv;
+    const Matrix7 Nt = Matrix7::Identity() - data_->J.transpose() * (data_->Lambda * data_->Minv_Jt.transpose());
     const auto& cfg = law_.config();
     const Vector7 tau0 = cfg.nullspace_stiffness * (q_ref_ - in.q_rad) - cfg.nullspace_damping * qd;
     tau = data_->J.transpose() * F_B + data_->g + data_->c + Nt * tau0;

@@ -295,10 +295,17 @@ Isometry3 Arm::linkPose(const std::string& link) const {
 
 double Arm::bodyMass(int i) const { return i < 0 ? 0.0 : mb_->getLinkMass(i); }
 
-Matrix3 Arm::bodyInertiaW(int i) const {
+Matrix3 Arm::bodyInertiaW(int i) const { return i < 0 ? Matrix3::Zero() : bodyInertiaW(i, bodyState(i).X_WCm.linear()); }
+
+Matrix3 Arm::bodyInertiaW(int i, const Matrix3& R) const {
   if (i < 0) return Matrix3::Zero();
-  const Matrix3 R = bodyState(i).X_WCm.linear();
   return R * fromBt(mb_->getLinkInertia(i)).asDiagonal() * R.transpose();
+}
+
+const Isometry3& Arm::X_CmL(const std::string& link) const {
+  auto it = links_.find(link);
+  if (it == links_.end()) throw std::runtime_error("arm: no link named '" + link + "'");
+  return it->second.X_CmL;
 }
 
 void Arm::attachGradedPart(std::shared_ptr<const meshes::Part> part, const Isometry3& X_SP, const ContactSettings& s) {

@@ -9,7 +9,8 @@
 namespace fitbench::scenes {
 
 FtSensor::FtSensor(Arm& arm, const FtSensorConfig& config)
-    : arm_(arm), config_(config), rng_(config.seed), body_(arm.sensorBulletLink()) {
+    : arm_(arm), config_(config), rng_(config.seed), body_(arm.sensorBulletLink()),
+      X_CmS_(arm.X_CmL(arm.config().sensor_link)) {
   if (!(config.sample_rate_hz > 0.0)) throw std::invalid_argument("ft_sensor.sample_rate_hz must be > 0");
   if (config.lowpass_cutoff_hz < 0.0) throw std::invalid_argument("ft_sensor.lowpass_cutoff_hz must be >= 0");
   for (int i = 0; i < 6; ++i)
@@ -36,10 +37,10 @@ void FtSensor::beforeSubstep() {
 void FtSensor::afterSubstep(double dt) {
   const Arm::BodyState s = arm_.bodyState(body_);
   const double m = arm_.bodyMass(body_);
-  const Matrix3 I_W = arm_.bodyInertiaW(body_);
+  const Matrix3 I_W = arm_.bodyInertiaW(body_, s.X_WCm.linear());
   const Vector3 a = (s.v_WCm_W - v_prev_) / dt;
   const Vector3 alpha = (s.w_WC_W - w_prev_) / dt;
-  const Isometry3 X_WS = arm_.linkPose(arm_.config().sensor_link);
+  const Isometry3 X_WS = s.X_WCm * X_CmS_;
   const Vector3 p_S = X_WS.translation();
   const Vector3 p_C = s.X_WCm.translation();
   const Vector3 g = fromBt(arm_.physics().world().getGravity());

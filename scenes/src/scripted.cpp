@@ -56,7 +56,8 @@ class ScriptedDriver final : public Controller {
     const Vector3 w = V_C.tail<3>();
     Vector6 bias = data_->Jdot_qdot;
     bias.head<3>() += data_->Jdot_qdot.tail<3>().cross(r) + w.cross(w.cross(r));
-    const Matrix6 L = taskSpaceInertia(data_->M, J_C);
+    Eigen::Matrix<double, kNumJoints, 6> Minv_JCt;
+    const Matrix6 L = taskSpaceInertia(data_->M, J_C, &Minv_JCt);
 
     const Vector3 e_p = p0_ - (data_->X_BT.translation() + r);
     const Eigen::AngleAxisd aa(R0_ * data_->X_BT.linear().transpose());
@@ -69,8 +70,7 @@ class ScriptedDriver final : public Controller {
     a(2) = az_.step(vz)(0);
     Vector6 F = L * (a - bias);
     F(2) = -push_ - d_push_ * V_C(2);
-    const Eigen::LLT<Matrix7> llt(data_->M);
-    const Matrix7 Nt = Matrix7::Identity() - J_C.transpose() * L * llt.solve(J_C.transpose()).transpose();
+    const Matrix7 Nt = Matrix7::Identity() - J_C.transpose() * (L * Minv_JCt.transpose());
     tau = J_C.transpose() * F + data_->g + data_->c + Nt * (10.0 * (q0_ - in.q_rad) - 2.0 * qd);
     return tau.allFinite() ? UpdateStatus::kOk : UpdateStatus::kNonFinite;
   }

@@ -108,6 +108,7 @@ class RobotModelData {
   Isometry3 X_BT;
   Isometry3 X_BS;
   Matrix6 Lambda;
+  Eigen::Matrix<double, kNumJoints, 6> Minv_Jt;  // M⁻¹ Jᵀ, by-product of Λ (for null-space projectors)
 
  private:
   friend class RobotModel;
@@ -116,7 +117,8 @@ class RobotModelData {
   std::unique_ptr<Work> work_;
 };
 
-// Λ = (J M⁻¹ Jᵀ)⁻¹ by two Cholesky factorisations; never forms M⁻¹.
-Matrix6 taskSpaceInertia(const Matrix7& M, const Jacobian& J);
+// Λ = (J M⁻¹ Jᵀ)⁻¹ by two Cholesky factorisations; never forms M⁻¹. Optionally
+// returns M⁻¹ Jᵀ.
+Matrix6 taskSpaceInertia(const Matrix7& M, const Jacobian& J, Eigen::Matrix<double, kNumJoints, 6>* Minv_Jt = nullptr);
 
 }  // namespace fitbench::controllers

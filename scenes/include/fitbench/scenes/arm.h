@@ -89,6 +89,9 @@ class Arm {
   // Mass and inertia about the centre of mass in world, of a Bullet link.
   double bodyMass(int bullet_link) const;
   Matrix3 bodyInertiaW(int bullet_link) const;
+  Matrix3 bodyInertiaW(int bullet_link, const Matrix3& R_WCm) const;  // without recomputing the state
+  // URDF link frame in the centre-of-mass frame of the body that carries it.
+  const Isometry3& X_CmL(const std::string& link) const;
 
   // An external force on the sensed tool body, for tests and perturbations:
   // applied each substep until cleared; the F/T sensor accounts for it.

@@ -56,6 +56,7 @@ class FtSensor {
   FtSensorConfig config_;
   Rng rng_;
   int body_;
+  Isometry3 X_CmS_;  // sensor frame in the sensed body's centre-of-mass frame
   Vector3 v_prev_ = Vector3::Zero(), w_prev_ = Vector3::Zero();
   Vector6 true_S_ = Vector6::Zero(), filtered_S_ = Vector6::Zero(), reading_S_ = Vector6::Zero();
   Vector3 contact_f_W_ = Vector3::Zero();
