@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <Eigen/Geometry>
-#include <unordered_map>
+#include <utility>
 
 #include "bullet_convert.h"
 
@@ -146,7 +146,7 @@ class GradedPairAlgorithm : public btCollisionAlgorithm {
     previous_.clear();
     for (auto* m : manifolds_)
       for (int i = 0; i < m->getNumContacts(); ++i)
-        previous_[m->getContactPoint(i).m_index1] = m->getContactPoint(i).m_appliedImpulse;
+        previous_.emplace_back(m->getContactPoint(i).m_index1, m->getContactPoint(i).m_appliedImpulse);
 
     candidates_.clear();
     collect(*shape_a, X_WA, *shape_b, X_WB, X_BA_prev, 0, threshold);  // A's samples in B's distance
@@ -171,8 +171,8 @@ class GradedPairAlgorithm : public btCollisionAlgorithm {
       pt.m_combinedRestitution = s.restitution;
       pt.m_index0 = c.key >> 30;
       pt.m_index1 = c.key;
-      auto it = previous_.find(c.key);
-      if (it != previous_.end()) pt.m_appliedImpulse = it->second;
+      for (const auto& [key, impulse] : previous_)  // at most max_contacts entries
+        if (key == c.key) pt.m_appliedImpulse = impulse;
       btPersistentManifold* m = manifolds_[i / MANIFOLD_CACHE_SIZE];
       m->addManifoldPoint(pt);
     }
@@ -317,7 +317,7 @@ class GradedPairAlgorithm : public btCollisionAlgorithm {
   };
   std::vector<Slot> slots_;
   std::vector<std::size_t> used_;
-  std::unordered_map<int, double> previous_;
+  std::vector<std::pair<int, double>> previous_;  // (sample key, normal impulse) of the last step
 };
 
 }  // namespace
