@@ -4,7 +4,8 @@ add_library(fitbench_meshes
   src/mesh.cpp
   src/profile.cpp
   src/parts.cpp
-  src/mesh_io.cpp)
+  src/mesh_io.cpp
+  src/thread.cpp)
 add_library(fitbench::meshes ALIAS fitbench_meshes)
 target_include_directories(fitbench_meshes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

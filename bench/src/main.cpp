@@ -17,6 +17,7 @@
 #include "fitbench/meshes/iso286.h"
 #include "fitbench/meshes/mesh_io.h"
 #include "fitbench/meshes/part.h"
+#include "fitbench/meshes/thread.h"
 #include "fitbench/scenes/simulation.h"
 
 namespace {
@@ -134,13 +135,22 @@ int printFit(const std::string& designation, double nominal_mm, bool json) {
   return 0;
 }
 
-int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, const std::vector<std::string>& formats) {
+int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, const std::vector<std::string>& formats,
+                const std::string& thread) {
   meshes::PartPair pp;
+  meshes::ThreadedPair tp;
   try {
-    pp = meshes::makePartPair(spec);
+    if (thread.empty())
+      pp = meshes::makePartPair(spec);
+    else
+      tp = meshes::makeThreadedPair(thread);
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
+  const meshes::Part* first = thread.empty() ? pp.peg.get() : tp.screw.get();
+  const meshes::Part* second = thread.empty() ? pp.block.get() : tp.nut.get();
+  const char* first_name = thread.empty() ? "peg" : "screw";
+  const char* second_name = thread.empty() ? "block" : "nut";
   for (const auto& f : formats)
     if (f != "stl" && f != "obj" && f != "glb")
       throw UsageError("--format: unknown mesh format '" + f + "' (expected stl, obj or glb)");
@@ -158,7 +168,7 @@ int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, co
     const Fmt* fmt = nullptr;
     for (const auto& k : known)
       if (f == k.name) fmt = &k;
-    for (const auto& [name, part] : {std::pair{"peg", pp.peg.get()}, std::pair{"block", pp.block.get()}}) {
+    for (const auto& [name, part] : {std::pair{first_name, first}, std::pair{second_name, second}}) {
       const std::string file = std::string(name) + fmt->ext;
       meshes::exportMesh(part->mesh(), (std::filesystem::path(out_dir) / file).string(), fmt->assimp_id, name);
       files += std::string(files.empty() ? "" : ", ") + "\"" + file + "\"";
@@ -167,6 +177,19 @@ int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, co
   const std::string manifest = (std::filesystem::path(out_dir) / "manifest.json").string();
   std::ofstream m(manifest);
   if (!m) throw std::runtime_error(manifest + ": cannot write");
+  if (!thread.empty()) {
+    const auto& d = tp.diameters;
+    m << "{\"units\": \"m\", \"thread\": \"" << thread << "\", \"pitch_m\": " << num(tp.pitch_m)
+      << ", \"classes\": \"6g/6H\",\n \"screw\": {\"major_m\": " << num(1e-3 * d.screw_major)
+      << ", \"pitch_diameter_m\": " << num(1e-3 * d.screw_pitch) << ", \"root_m\": " << num(1e-3 * d.screw_root)
+      << ", \"triangles\": " << tp.screw->mesh().triangles.size() << "},\n \"nut\": {\"minor_m\": "
+      << num(1e-3 * d.nut_minor) << ", \"pitch_diameter_m\": " << num(1e-3 * d.nut_pitch)
+      << ", \"root_m\": " << num(1e-3 * d.nut_root) << ", \"triangles\": " << tp.nut->mesh().triangles.size()
+      << "},\n \"flank_clearance_m\": " << num(tp.flank_clearance_m)
+      << ", \"tessellation_error_m\": " << num(tp.nut->tessellationError_m()) << ", \"files\": [" << files << "]}\n";
+    std::printf("wrote %s and %s\n", files.c_str(), manifest.c_str());
+    return 0;
+  }
   const auto& pg = pp.peg_geometry;
   const auto& hg = pp.hole_geometry;
   m << "{\"units\": \"m\", \"shape\": \"" << (spec.shape == meshes::PairShape::kRound ? "round" : "square")
@@ -288,6 +311,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   mesh->add_option("--seed", mesh_spec.seed, "seed for --realization sampled")->capture_default_str();
   mesh->add_option("--format", mesh_formats, "stl, obj, glb (repeatable)")->delimiter(',');
+  std::string mesh_thread;
+  mesh->add_option("--thread", mesh_thread, "write an ISO metric screw and nut instead (M4, M5, M6, M8, M10, M12; 6g/6H)");
 
   auto* episode = app.add_subcommand("episode", "Run one episode of a scene with a controller and print its result");
   bench::EpisodeOptions ep;
@@ -327,7 +352,7 @@ int main(int argc, char** argv) {
       } catch (const meshes::FitError& e) {
         throw UsageError(e.what());
       }
-      return writeMeshes(mesh_out, mesh_spec, mesh_formats);
+      return writeMeshes(mesh_out, mesh_spec, mesh_formats, mesh_thread);
     }
   } catch (const UsageError& e) {
     std::fprintf(stderr, "fitbench: %s\n", e.what());
