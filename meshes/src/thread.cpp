@@ -116,8 +116,18 @@ std::vector<std::pair<int, int>> boundaryEdges(const TriangleMesh& m) {
 
 class ThreadedPart final : public Part {
  public:
-  ThreadedPart(const Profile1D& f, bool screw, double z_lo, double z_hi, double outer_r, int segments)
-      : f_(f), screw_(screw), z_lo_(z_lo), z_hi_(z_hi), outer_r_(outer_r), segments_(segments) {}
+  // Screw: a 45° lead-in chamfer from the root radius at the tip face, r <= r_root + (z − z_lo).
+  // Nut: a 90° countersink reaching radius 1.05·d/2 at the top face, r >= r_cs + z (z <= 0).
+  ThreadedPart(const Profile1D& f, bool screw, double z_lo, double z_hi, double outer_r, int segments, double cone_r0)
+      : f_(f), screw_(screw), z_lo_(z_lo), z_hi_(z_hi), outer_r_(outer_r), segments_(segments), cone_r0_(cone_r0) {}
+
+  // Radius of the chamfer (screw) or countersink (nut) cone at height z.
+  double coneRadius(double z) const { return screw_ ? cone_r0_ + (z - z_lo_) : cone_r0_ + (z - z_hi_); }
+  // The surface radius at (θ, z): the thread, cut by the cone.
+  double surfaceRadius(double th, double z) const {
+    const double r = f_.radius(z - f_.P * th / (2 * M_PI));
+    return screw_ ? std::min(r, coneRadius(z)) : std::max(r, coneRadius(z));
+  }
 
   std::string kind() const override { return screw_ ? "screw" : "nut"; }
 
@@ -137,6 +147,11 @@ class ThreadedPart final : public Part {
     };
     take(z_lo_ - p.z(), Vector3(0, 0, -1));
     take(p.z() - z_hi_, Vector3(0, 0, 1));
+    const double s2 = 1 / std::sqrt(2.0);
+    if (screw_)
+      take((r - coneRadius(p.z())) * s2, Vector3(cx * s2, cy * s2, -s2));
+    else
+      take((coneRadius(p.z()) - r) * s2, Vector3(-cx * s2, -cy * s2, s2));
     if (!screw_) take(r - outer_r_, Vector3(cx, cy, 0));
     if (grad) *grad = g;
     return d;
@@ -145,6 +160,11 @@ class ThreadedPart final : public Part {
   TriangleMesh mesh() const override {
     TriangleMesh m;
     const HelicalGrid in = helicalGrid(m, f_, segments_, z_lo_, z_hi_, 0.0);
+    for (int v : in.idx) {  // cut by the cone (between rows the cut is linear: see tessellationError_m)
+      Vector3& p = m.vertices[v];
+      const double r = std::hypot(p.x(), p.y()), rc = coneRadius(p.z());
+      if (r > 0 && (screw_ ? r > rc : r < rc)) p.head<2>() *= rc / r;
+    }
     gridQuads(m, in, !screw_);
     if (screw_) {
       const int c_lo = m.addVertex(Vector3(0, 0, z_lo_)), c_hi = m.addVertex(Vector3(0, 0, z_hi_));
@@ -207,8 +227,20 @@ class ThreadedPart final : public Part {
           const double th = 2 * M_PI * ith / n_th;
           for (double z = q.x() + f_.P * th / (2 * M_PI) + f_.P * std::floor((z_lo_ - f_.P) / f_.P); z <= z_hi_;
                z += f_.P)
-            if (z >= z_lo_) add(Vector3(q.y() * std::cos(th), q.y() * std::sin(th), z));
+            if (z >= z_lo_ && std::abs(surfaceRadius(th, z) - q.y()) < 1e-15)
+              add(Vector3(q.y() * std::cos(th), q.y() * std::sin(th), z));
         }
+      }
+    }
+    // The cone where it cuts the thread.
+    for (double z = z_lo_; z <= z_hi_ + 1e-12; z += along) {
+      const double rc = coneRadius(z);
+      if (rc <= 0) continue;
+      const int n_th = std::max(8, static_cast<int>(std::ceil(2 * M_PI * rc / around)));
+      for (int ith = 0; ith < n_th; ++ith) {
+        const double th = 2 * M_PI * ith / n_th;
+        if (std::abs(surfaceRadius(th, z) - rc) < 1e-15 && rc >= f_.r_lo - 1e-15 && rc <= f_.r_hi + 1e-15)
+          add(Vector3(rc * std::cos(th), rc * std::sin(th), z));
       }
     }
     // End faces: discs (screw) or annuli (nut) in rings, bounded by the thread's
@@ -219,7 +251,7 @@ class ThreadedPart final : public Part {
         const int n_th = r > 0 ? std::max(8, static_cast<int>(std::ceil(2 * M_PI * r / around))) : 1;
         for (int ith = 0; ith < n_th; ++ith) {
           const double th = 2 * M_PI * ith / n_th;
-          const double edge = f_.radius(zc - f_.P * th / (2 * M_PI));
+          const double edge = surfaceRadius(th, zc);
           if (screw_ ? r <= edge : r >= edge) add(Vector3(r * std::cos(th), r * std::sin(th), zc));
         }
       }
@@ -236,9 +268,12 @@ class ThreadedPart final : public Part {
     return out;
   }
 
+  // Chord sagitta around; where the cone cuts the thread, the cut is linear
+  // between helical rows (up to P/4 apart), which can deviate by up to P/8 there.
   double tessellationError_m() const override {
     return (screw_ ? f_.r_hi : outer_r_) * (1 - std::cos(M_PI / segments_));
   }
+  double coneTessellationError_m() const { return f_.P / 8; }
 
   Eigen::AlignedBox3d bounds() const override {
     const double R = screw_ ? f_.r_hi : outer_r_;
@@ -250,6 +285,7 @@ class ThreadedPart final : public Part {
   bool screw_;
   double z_lo_, z_hi_, outer_r_;
   int segments_;
+  double cone_r0_;
 };
 
 // Geometric mean of the ISO 965-1 diameter range holding d (mm).
@@ -308,8 +344,9 @@ ThreadedPair makeThreadedPair(const std::string& name, double length_m, double h
   // their normal on each side when the screw is centred; crest and root gaps too.
   tp.flank_clearance_m = std::min({0.5 * tp.pitch_radial_clearance_m, 0.5e-3 * (D.nut_root - D.screw_major),
                                    0.5e-3 * (D.nut_minor - D.screw_root)});
-  tp.screw = std::make_unique<ThreadedPart>(screw, true, 0.0, length_m, 0.0, segments);
-  tp.nut = std::make_unique<ThreadedPart>(nut, false, -height_m, 0.0, outer_radius_m, segments);
+  tp.screw = std::make_unique<ThreadedPart>(screw, true, 0.0, length_m, 0.0, segments, 0.5e-3 * D.screw_root);
+  tp.nut = std::make_unique<ThreadedPart>(nut, false, -height_m, 0.0, outer_radius_m, segments,
+                                          0.5e-3 * 1.05 * tp.thread.d_mm);
   return tp;
 }
 

@@ -19,8 +19,12 @@
 // Exact geometry: the signed distance is exact in the axial section through the
 // point (the thread profile as a periodic polyline in (r, z) at that angle); the
 // true distance to the helicoid is smaller by at most the factor cos λ, λ the lead
-// angle (λ = atan(P / (π d2)): 3.4° for M6, 0.18 % of the distance). Lead-in
-// chamfer and countersink are not modelled.
+// angle (λ = atan(P / (π d2)): 3.4° for M6, 0.18 % of the distance). The screw has
+// a 45° lead-in chamfer from its root diameter at the tip; the hole a 90°
+// countersink to 1.05 d at the top face (common practice; cone and thread combine
+// by max of their distances). In the mesh, the cone's cut of the thread is linear
+// between helical rows (up to P/8 off there); elsewhere the error is the chord
+// sagitta.
 #pragma once
 
 #include <memory>
