@@ -5,7 +5,8 @@ add_library(fitbench_meshes
   src/profile.cpp
   src/parts.cpp
   src/mesh_io.cpp
-  src/thread.cpp)
+  src/thread.cpp
+  src/connector.cpp)
 add_library(fitbench::meshes ALIAS fitbench_meshes)
 target_include_directories(fitbench_meshes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -14,6 +14,7 @@
 
 #include "fitbench/bench/episode.h"
 #include "fitbench/controllers/controller.h"
+#include "fitbench/meshes/connector.h"
 #include "fitbench/meshes/iso286.h"
 #include "fitbench/meshes/mesh_io.h"
 #include "fitbench/meshes/part.h"
@@ -136,21 +137,25 @@ int printFit(const std::string& designation, double nominal_mm, bool json) {
 }
 
 int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, const std::vector<std::string>& formats,
-                const std::string& thread) {
+                const std::string& thread, const std::string& connector) {
   meshes::PartPair pp;
   meshes::ThreadedPair tp;
+  meshes::ConnectorPair cp;
+  if (!thread.empty() && !connector.empty()) throw UsageError("--thread and --connector exclude each other");
   try {
-    if (thread.empty())
-      pp = meshes::makePartPair(spec);
-    else
+    if (!thread.empty())
       tp = meshes::makeThreadedPair(thread);
+    else if (!connector.empty())
+      cp = meshes::makeConnectorPair(connector);
+    else
+      pp = meshes::makePartPair(spec);
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
-  const meshes::Part* first = thread.empty() ? pp.peg.get() : tp.screw.get();
-  const meshes::Part* second = thread.empty() ? pp.block.get() : tp.nut.get();
-  const char* first_name = thread.empty() ? "peg" : "screw";
-  const char* second_name = thread.empty() ? "block" : "nut";
+  const meshes::Part* first = !thread.empty() ? tp.screw.get() : !connector.empty() ? cp.plug.get() : pp.peg.get();
+  const meshes::Part* second = !thread.empty() ? tp.nut.get() : !connector.empty() ? cp.receptacle.get() : pp.block.get();
+  const char* first_name = !thread.empty() ? "screw" : !connector.empty() ? "plug" : "peg";
+  const char* second_name = !thread.empty() ? "nut" : !connector.empty() ? "receptacle" : "block";
   for (const auto& f : formats)
     if (f != "stl" && f != "obj" && f != "glb")
       throw UsageError("--format: unknown mesh format '" + f + "' (expected stl, obj or glb)");
@@ -177,6 +182,14 @@ int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, co
   const std::string manifest = (std::filesystem::path(out_dir) / "manifest.json").string();
   std::ofstream m(manifest);
   if (!m) throw std::runtime_error(manifest + ": cannot write");
+  if (!connector.empty()) {
+    m << "{\"units\": \"m\", \"connector\": \"" << connector << "\", \"mating_depth_m\": "
+      << num(cp.mating_depth_m) << ", \"lateral_clearance_m\": " << num(cp.side_clearance_m)
+      << ", \"plug_triangles\": " << first->mesh().triangles.size()
+      << ", \"receptacle_triangles\": " << second->mesh().triangles.size() << ", \"files\": [" << files << "]}\n";
+    std::printf("wrote %s and %s\n", files.c_str(), manifest.c_str());
+    return 0;
+  }
   if (!thread.empty()) {
     const auto& d = tp.diameters;
     m << "{\"units\": \"m\", \"thread\": \"" << thread << "\", \"pitch_m\": " << num(tp.pitch_m)
@@ -311,8 +324,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   mesh->add_option("--seed", mesh_spec.seed, "seed for --realization sampled")->capture_default_str();
   mesh->add_option("--format", mesh_formats, "stl, obj, glb (repeatable)")->delimiter(',');
-  std::string mesh_thread;
+  std::string mesh_thread, mesh_connector;
   mesh->add_option("--thread", mesh_thread, "write an ISO metric screw and nut instead (M4, M5, M6, M8, M10, M12; 6g/6H)");
+  mesh->add_option("--connector", mesh_connector, "write a keyed connector pair instead (usb_a, rj45)");
 
   auto* episode = app.add_subcommand("episode", "Run one episode of a scene with a controller and print its result");
   bench::EpisodeOptions ep;
@@ -352,7 +366,7 @@ int main(int argc, char** argv) {
       } catch (const meshes::FitError& e) {
         throw UsageError(e.what());
       }
-      return writeMeshes(mesh_out, mesh_spec, mesh_formats, mesh_thread);
+      return writeMeshes(mesh_out, mesh_spec, mesh_formats, mesh_thread, mesh_connector);
     }
   } catch (const UsageError& e) {
     std::fprintf(stderr, "fitbench: %s\n", e.what());
