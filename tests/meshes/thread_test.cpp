@@ -74,6 +74,24 @@ TEST_P(EveryThread, FclConfirmsTheThreadClearance) {
   EXPECT_TRUE(cres.isCollision()) << GetParam();
 }
 
+// The screw's distance against brute-force distances to its own mesh, away from
+// the chamfer: the axial-section distance may exceed the true 3-D distance by the
+// factor 1/cos λ of the lead angle, never fall below it by more than the mesh error.
+TEST(Thread, SignedDistanceMatchesItsMesh) {
+  const ThreadedPair tp = makeThreadedPair("M6");
+  const TriangleMesh m = tp.screw->mesh();
+  const double lambda = std::atan(tp.pitch_m / (M_PI * 1e-3 * tp.diameters.screw_pitch));
+  Rng rng(9);
+  for (int i = 0; i < 150; ++i) {
+    const double r = rng.uniform(2.0e-3, 3.5e-3), th = rng.uniform(0, 2 * M_PI), z = rng.uniform(2e-3, 10e-3);
+    const Vector3 p(r * std::cos(th), r * std::sin(th), z);
+    const double d = std::abs(tp.screw->signedDistance(p));
+    const double dm = distanceToMesh(m, p);
+    EXPECT_GE(d, dm - tp.screw->tessellationError_m() - 1e-9) << p.transpose();
+    EXPECT_LE(d, dm / std::cos(lambda) + tp.screw->tessellationError_m() + 1e-9) << p.transpose();
+  }
+}
+
 TEST(Thread, ScrewMeshLoadsBackWatertight) {
   const ThreadedPair tp = makeThreadedPair("M6");
   const auto path = (std::filesystem::temp_directory_path() / "fitbench_thread_test_screw.stl").string();
