@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include "fitbench/scenes/simulation.h"
+#include "sim_support.h"
 #include "test_support.h"
 
 namespace fitbench::scenes {
@@ -11,16 +12,7 @@ namespace {
 
 using controllers::Matrix7;
 
-SimulationConfig frictionlessConfig() {
-  SimulationConfig cfg;
-  cfg.arm.urdf_path = testing::pandaUrdf();
-  cfg.arm.friction.enabled = false;
-  cfg.arm.joint_limits = false;
-  cfg.arm.clamp_torque = false;
-  cfg.encoders.counts_per_rev = 0.0;  // exact encoders
-  cfg.loop.substeps = 1;
-  return cfg;
-}
+SimulationConfig frictionlessConfig() { return testing::idealArmConfig(); }
 
 TEST(ArmTest, BulletKinematicsAgreeWithKdl) {
   Simulation sim(frictionlessConfig());

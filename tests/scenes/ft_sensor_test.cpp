@@ -3,21 +3,13 @@
 #include <gtest/gtest.h>
 
 #include "fitbench/scenes/simulation.h"
+#include "sim_support.h"
 #include "test_support.h"
 
 namespace fitbench::scenes {
 namespace {
 
-SimulationConfig exactConfig() {
-  SimulationConfig cfg;
-  cfg.arm.urdf_path = testing::pandaUrdf();
-  cfg.arm.friction.enabled = false;
-  cfg.arm.joint_limits = false;
-  cfg.arm.clamp_torque = false;
-  cfg.encoders.counts_per_rev = 0.0;
-  cfg.loop.substeps = 1;
-  return cfg;
-}
+SimulationConfig exactConfig() { return testing::idealArmConfig(); }
 
 controllers::Payload testPayload() {
   controllers::Payload p;
