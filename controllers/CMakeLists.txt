@@ -6,7 +6,14 @@ add_library(fitbench_controllers
   src/params.cpp
   src/registry.cpp
   src/joint_controllers.cpp
-  src/zero_wrench.cpp)
+  src/task_space.cpp
+  src/zero_wrench.cpp
+  src/impedance.cpp
+  src/admittance.cpp
+  src/hybrid.cpp
+  src/spiral_search.cpp
+  src/passivity_control.cpp
+  src/scripted.cpp)
 add_library(fitbench::controllers ALIAS fitbench_controllers)
 target_include_directories(fitbench_controllers PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -12,7 +12,6 @@ add_library(fitbench_scenes
   src/graded_contact.cpp
   src/ik.cpp
   src/peg_in_hole.cpp
-  src/scripted.cpp
   src/scene_file.cpp
   src/threading_monitor.cpp
   src/latch.cpp)

@@ -86,7 +86,6 @@ std::shared_ptr<const controllers::RobotModel> modelFor(const std::string& urdf)
 const char* codeVersion() { return FITBENCH_CODE_VERSION; }
 
 ResolvedEpisode resolveEpisode(const EpisodeOptions& in) {
-  scenes::registerSceneControllers();
   ResolvedEpisode r;
   r.options = in;
   EpisodeOptions& o = r.options;

@@ -2,12 +2,20 @@
 #pragma once
 
 #include "fitbench/controllers/controller.h"
+#include "fitbench/controllers/task_space.h"
 
 namespace fitbench::controllers::builtin {
 
 ControllerInfo gravityCompensationInfo();
 ControllerInfo jointPdHoldInfo();
-std::vector<ControllerInfo> zeroWrenchInfos();  // pd_l, pd_h, cwdob, dwdob
+std::vector<TaskLawInfo> zeroWrenchLaws();  // pd_l, pd_h, cwdob, dwdob
+TaskLawInfo impedanceLaw();
+TaskLawInfo admittanceLaw();
+TaskLawInfo hybridLaw();
+TaskLawInfo spiralSearchLaw();
+std::vector<TaskLawInfo> taskLawInfos();  // all of the above, in listing order
+ControllerInfo passivityControlInfo();    // tdpc: wraps any registered law
+ControllerInfo scriptedInfo();            // the physics-test and seating driver
 
 // Shared validation helpers for factories.
 Vector7 vector7(const Params& p, const std::string& key, const Vector7& fallback, bool non_negative);

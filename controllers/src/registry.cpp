@@ -7,8 +7,20 @@ namespace fitbench::controllers {
 ControllerRegistry::ControllerRegistry() {
   add(builtin::gravityCompensationInfo());
   add(builtin::jointPdHoldInfo());
-  for (auto& info : builtin::zeroWrenchInfos()) add(std::move(info));
+  for (const auto& law : builtin::taskLawInfos()) add(taskSpaceControllerInfo(law));
+  add(builtin::passivityControlInfo());
+  add(builtin::scriptedInfo());
 }
+
+namespace builtin {
+
+std::vector<TaskLawInfo> taskLawInfos() {
+  std::vector<TaskLawInfo> laws = zeroWrenchLaws();
+  for (auto* make : {&impedanceLaw, &admittanceLaw, &hybridLaw, &spiralSearchLaw}) laws.push_back(make());
+  return laws;
+}
+
+}  // namespace builtin
 
 ControllerRegistry& ControllerRegistry::instance() {
   static ControllerRegistry registry;

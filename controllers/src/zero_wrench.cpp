@@ -132,114 +132,27 @@ const Vector6& ZeroWrenchLaw::step(const Vector6& F_ext_in, const Vector6& xdot,
   return F_applied_;
 }
 
+ZeroWrenchTaskLaw::ZeroWrenchTaskLaw(const ZeroWrenchConfig& c, double T) : law_(c, T) {
+  for (int i = 0; i < 6; ++i) feed_mask_(i) = c.roles[i] == AxisRole::kFeed ? 1.0 : 0.0;
+}
+
+void ZeroWrenchTaskLaw::reset(const TaskState& first) {
+  law_.reset(first.F_ext_K, Vector6::Zero());
+  source_.setZero();
+}
+
+const Vector6& ZeroWrenchTaskLaw::step(const TaskState& s) noexcept {
+  const Vector6& F = law_.step(s.F_ext_K, s.xdot_K, s.Lambda_K, s.error_K);
+  source_ = feed_mask_.cwiseProduct(F);
+  return F;
+}
+
 namespace {
-
-// The law on the arm: kinematics, Λ̂ and the joint-torque mapping.
-class ZeroWrenchController final : public Controller {
- public:
-  ZeroWrenchController(std::shared_ptr<const RobotModel> model, const ZeroWrenchConfig& cfg, double T)
-      : model_(std::move(model)), data_(model_->createData()), law_(cfg, T),
-        qdot_(makeDifferentiator<kNumJoints>(cfg.velocity_cutoff_hz, T)) {
-    if (!(cfg.nullspace_stiffness >= 0.0) || !(cfg.nullspace_damping >= 0.0))
-      throw ConfigError("controller parameters 'nullspace_stiffness' and 'nullspace_damping' must be >= 0");
-  }
-
-  void reset(const ControllerInput& first) override {
-    q_ref_ = first.q_rad;
-    qdot_.reset(first.q_rad, Vector7::Zero());
-    model_->compute(first.q_rad, Vector7::Zero(), *data_, RobotModel::kPoses);
-    X_BT_ref_ = data_->X_BT;
-    computeTaskRotation();
-    law_.reset(toTask(first.F_ext_S), Vector6::Zero());
-    passivity_.reset();
-    diag_ = Diagnostics{};
-  }
-
-  UpdateStatus update(const ControllerInput& in, Vector7& tau) noexcept override {
-    const Vector7& qd = qdot_.step(in.q_rad);
-    const unsigned what = RobotModel::kTaskSpace;
-    if (!model_->compute(in.q_rad, qd, *data_, what)) return UpdateStatus::kModelFailure;
-    computeTaskRotation();
-    const auto R6 = [&](const Vector6& v_B) {
-      Vector6 v_K;
-      v_K << R_BK_.transpose() * v_B.head<3>(), R_BK_.transpose() * v_B.tail<3>();
-      return v_K;
-    };
-    const Vector6 xdot_K = R6(data_->J * qd);
-    // Λ in K: R_KBᵀ blocks (identity for the base frame, the default).
-    const bool base_frame = law_.config().task_frame == TaskFrame::kBase;
-    Matrix6 Lambda_K_tool;
-    if (!base_frame) {
-      for (int r = 0; r < 2; ++r)
-        for (int c = 0; c < 2; ++c)
-          Lambda_K_tool.block<3, 3>(3 * r, 3 * c) =
-              R_BK_.transpose() * data_->Lambda.block<3, 3>(3 * r, 3 * c) * R_BK_;
-    }
-    const Matrix6& Lambda_K = base_frame ? data_->Lambda : Lambda_K_tool;
-
-    // Pose error on hold axes: reference at reset minus actual, in K.
-    Vector6 err_B;
-    err_B.head<3>() = X_BT_ref_.translation() - data_->X_BT.translation();
-    const Eigen::AngleAxisd aa(X_BT_ref_.linear() * data_->X_BT.linear().transpose());
-    err_B.tail<3>() = aa.angle() * aa.axis();
-    const Vector6 F_ext_K = toTask(in.F_ext_S);
-    const Vector6& F_K = law_.step(F_ext_K, xdot_K, Lambda_K, R6(err_B));
-
-    Vector6 F_B;
-    F_B << R_BK_ * F_K.head<3>(), R_BK_ * F_K.tail<3>();
-    if (law_.config().compensate_jdot_qdot) F_B -= data_->Lambda * data_->Jdot_qdot;
-    // Dynamically consistent null space, applied to τ₀ without forming the 7×7
-    // projector: Nᵀτ₀ = τ₀ − Jᵀ Λ (M⁻¹Jᵀ)ᵀ τ₀.
-    const auto& cfg = law_.config();
-    const Vector7 tau0 = cfg.nullspace_stiffness * (q_ref_ - in.q_rad) - cfg.nullspace_damping * qd;
-    const Vector6 lambda_tau0 = data_->Lambda * data_->jacobianMinv(tau0);
-    tau = data_->J.transpose() * (F_B - lambda_tau0) + data_->g + data_->c + tau0;
-
-    passivity_.update(F_ext_K, xdot_K, Lambda_K, in.period_s);  // the physical port, whatever the laws read
-    diag_.F_ext_K = F_ext_K;
-    diag_.F_cmd_K = F_K;
-    diag_.d_hat_K = law_.disturbanceEstimate();
-    diag_.xdot_K = xdot_K;
-    diag_.port_power_W = passivity_.portPower();
-    diag_.port_energy_J = passivity_.portEnergy();
-    diag_.storage_J = passivity_.storage();
-    diag_.passivity_residual_J = passivity_.residual();
-    return tau.allFinite() ? UpdateStatus::kOk : UpdateStatus::kNonFinite;
-  }
-
-  const Diagnostics* diagnostics() const override { return &diag_; }
-
- private:
-  void computeTaskRotation() {
-    R_BK_ = law_.config().task_frame == TaskFrame::kBase ? Matrix3::Identity() : Matrix3(data_->X_BT.linear());
-  }
-  // Sensor wrench (at S, in S) -> task frame K at T's origin.
-  Vector6 toTask(const Vector6& F_S) const {
-    const Matrix3 R_BS = data_->X_BS.linear();
-    const Vector3 f_B = R_BS * F_S.head<3>();
-    const Vector3 p_SoTo_B = data_->X_BT.translation() - data_->X_BS.translation();
-    const Vector3 n_B = R_BS * F_S.tail<3>() - p_SoTo_B.cross(f_B);
-    Vector6 F_K;
-    F_K << R_BK_.transpose() * f_B, R_BK_.transpose() * n_B;
-    return F_K;
-  }
-
-  std::shared_ptr<const RobotModel> model_;
-  std::unique_ptr<RobotModelData> data_;
-  ZeroWrenchLaw law_;
-  FirstOrderFilter<kNumJoints> qdot_;
-  PassivityMonitor passivity_;
-  Diagnostics diag_;
-  Vector7 q_ref_ = Vector7::Zero();
-  Isometry3 X_BT_ref_ = Isometry3::Identity();
-  Matrix3 R_BK_ = Matrix3::Identity();
-};
 
 const std::set<std::string> kKnownParams = {
     "kp", "kd", "roles", "feed", "hold_stiffness", "hold_damping", "rate", "rate_gain", "rate_limit",
     "q_cutoff_hz", "velocity_cutoff_hz",
-    "accel_cutoff_hz", "fdot_cutoff_hz", "wrench_sign", "pd_sign", "observer_sign", "task_frame", "compensate_jdot_qdot", "observer_feedback",
-    "nullspace_stiffness", "nullspace_damping"};
+    "accel_cutoff_hz", "fdot_cutoff_hz", "wrench_sign", "pd_sign", "observer_sign", "observer_feedback"};
 
 // Reads a per-axis vector: 6 values, or one value per regulated axis (in axis order).
 Vector6 axisVector(const Params& p, const std::string& key, const Vector6& fallback, const ZeroWrenchConfig& c,
@@ -263,8 +176,7 @@ Vector6 axisVector(const Params& p, const std::string& key, const Vector6& fallb
   return out;
 }
 
-ZeroWrenchConfig configFrom(const Params& p, ZeroWrenchConfig c, const std::string& name) {
-  p.rejectUnknown(kKnownParams, name);
+ZeroWrenchConfig configFrom(const Params& p, ZeroWrenchConfig c) {
   const std::string roles = p.string("roles", "");
   if (!roles.empty()) {
     std::array<AxisRole, 6> r{};
@@ -299,17 +211,7 @@ ZeroWrenchConfig configFrom(const Params& p, ZeroWrenchConfig c, const std::stri
   }
   c.pd_sign = p.scalar("pd_sign", c.pd_sign);
   c.observer_sign = p.scalar("observer_sign", c.observer_sign);
-  c.compensate_jdot_qdot = p.scalar("compensate_jdot_qdot", c.compensate_jdot_qdot ? 1 : 0) != 0.0;
   c.observer_feedback = p.scalar("observer_feedback", c.observer_feedback ? 1 : 0) != 0.0;
-  c.nullspace_stiffness = p.scalar("nullspace_stiffness", c.nullspace_stiffness);
-  c.nullspace_damping = p.scalar("nullspace_damping", c.nullspace_damping);
-  const std::string frame = p.string("task_frame", c.task_frame == TaskFrame::kBase ? "base" : "tool");
-  if (frame == "base")
-    c.task_frame = TaskFrame::kBase;
-  else if (frame == "tool")
-    c.task_frame = TaskFrame::kTool;
-  else
-    throw ConfigError("controller parameter 'task_frame': expected base or tool, got '" + frame + "'");
   return c;
 }
 
@@ -340,27 +242,23 @@ std::vector<ParamInfo> paramInfos(const ZeroWrenchConfig& c) {
       {"wrench_sign", "1", "sets pd_sign and observer_sign together"},
       {"pd_sign", "1", "F_ext as the PD reads it: +1 the environment's wrench on the robot, -1 the robot's on it"},
       {"observer_sign", "1", "F_ext as the observers read it (+1 or -1, as pd_sign)"},
-      {"task_frame", "base", "orientation of the task axes at the TCP: base or tool"},
-      {"compensate_jdot_qdot", "1", "subtract Lambda Jdot qdot from the task command (1/0)"},
       {"observer_feedback", "1", "subtract the observer estimate (1) or only estimate it (0)"},
-      {"nullspace_stiffness", num(c.nullspace_stiffness), "posture stiffness [N m/rad]"},
-      {"nullspace_damping", num(c.nullspace_damping), "posture damping [N m s/rad]"},
   };
 }
 
-ControllerInfo zeroWrenchInfo(const std::string& name, const std::string& description, const ZeroWrenchConfig& base) {
-  return {name, description, paramInfos(base),
-          [name, base](const Params& p, std::shared_ptr<const RobotModel> model,
-                       double period_s) -> std::unique_ptr<Controller> {
-            return std::make_unique<ZeroWrenchController>(std::move(model), configFrom(p, base, name), period_s);
-          }};
+TaskLawInfo zeroWrenchLaw(const std::string& name, const std::string& description, const ZeroWrenchConfig& base) {
+  return {name, description, paramInfos(base), kKnownParams,
+          [base](const Params& p, double period_s) -> std::unique_ptr<TaskSpaceLaw> {
+            return std::make_unique<ZeroWrenchTaskLaw>(configFrom(p, base), period_s);
+          },
+          TaskSpaceOptions{}};
 }
 
 }  // namespace
 
 namespace builtin {
 
-std::vector<ControllerInfo> zeroWrenchInfos() {
+std::vector<TaskLawInfo> zeroWrenchLaws() {
   ZeroWrenchConfig a;  // gain set A (paper table I)
   ZeroWrenchConfig b = a;
   b.kp << 1.0, 1.0, 0, 5.0, 5.0, 0;  // gain set B
@@ -369,10 +267,10 @@ std::vector<ControllerInfo> zeroWrenchInfos() {
   ZeroWrenchConfig dw = a;
   dw.observer = Observer::kDynamicWrench;
   return {
-      zeroWrenchInfo("pd_l", "zero-wrench PD, F_c = -K_P F_ext - K_D dF_ext/dt, gain set A (paper PD_l)", a),
-      zeroWrenchInfo("pd_h", "zero-wrench PD with gain set B (paper PD_h)", b),
-      zeroWrenchInfo("cwdob", "PD (set A) + contact-wrench DOB, d = Q(-F_ext - F_c') (paper CWDOB)", cw),
-      zeroWrenchInfo("dwdob",
+      zeroWrenchLaw("pd_l", "zero-wrench PD, F_c = -K_P F_ext - K_D dF_ext/dt, gain set A (paper PD_l)", a),
+      zeroWrenchLaw("pd_h", "zero-wrench PD with gain set B (paper PD_h)", b),
+      zeroWrenchLaw("cwdob", "PD (set A) + contact-wrench DOB, d = Q(-F_ext - F_c') (paper CWDOB)", cw),
+      zeroWrenchLaw("dwdob",
                      "PD (set A) + dynamic wrench DOB, d = Q(Lambda x'' - L F_ext - L F_c') (paper DW-DOB)", dw),
   };
 }

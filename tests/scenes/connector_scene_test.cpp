@@ -22,7 +22,6 @@ PushResult push(const std::string& connector, double yaw_rad, double seconds) {
   cfg.sim.arm.friction.enabled = false;
   cfg.penetration_every = 5;
   PegInHoleScene scene(cfg);
-  registerSceneControllers();
   controllers::Params p;
   p.set("push_N", 20.0);
   auto c = controllers::ControllerRegistry::instance().create("scripted", p, scene.sim().controllerModel(),
@@ -77,7 +76,6 @@ LatchRun pushThenPull(bool latch) {
   cfg.sim.arm.friction.enabled = false;
   cfg.latch = latch;
   PegInHoleScene scene(cfg);
-  registerSceneControllers();
   auto make = [&](double push_N) {
     controllers::Params p;
     p.set("push_N", push_N);

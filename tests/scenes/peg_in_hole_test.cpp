@@ -25,7 +25,6 @@ PegInHoleConfig physicsConfig(const std::string& fit, meshes::Realization r = me
 }
 
 std::unique_ptr<controllers::Controller> driver(PegInHoleScene& scene, double push_N) {
-  registerSceneControllers();
   controllers::Params p;
   p.set("push_N", push_N);
   p.set("point_offset_m", scene.parts().peg_geometry.length_m);

@@ -26,7 +26,6 @@ PegInHoleConfig screwConfig() {
 }
 
 std::unique_ptr<controllers::Controller> driver(PegInHoleScene& scene, double push_N, double yaw_rate) {
-  registerSceneControllers();
   controllers::Params p;
   p.set("push_N", push_N);
   p.set("point_offset_m", scene.parts().peg_geometry.length_m);

@@ -25,21 +25,20 @@
 // command applied in the previous cycle — the one that produced the measured
 // motion — so there is no algebraic loop.
 //
-// The task wrench maps to joint torques as τ = Jᵀ (F_c' − Λ J̇q̇) + g + c + Nᵀ τ₀,
-// with the dynamically consistent null-space projector Nᵀ = I − Jᵀ Λ J M⁻¹ and a
-// posture term τ₀ = K₀ (q_reset − q) − D₀ q̇ for the redundant seventh joint.
+// The task wrench maps to joint torques through the task-space layer
+// (task_space.h): τ = Jᵀ (F_c' − Λ J̇q̇) + g + c + Nᵀ τ₀.
 #pragma once
 
 #include <array>
 
 #include "fitbench/controllers/controller.h"
 #include "fitbench/controllers/filters.h"
+#include "fitbench/controllers/task_space.h"
 
 namespace fitbench::controllers {
 
 enum class AxisRole { kRegulate, kFeed, kHold, kRate };
 enum class Observer { kNone, kContactWrench, kDynamicWrench };
-enum class TaskFrame { kBase, kTool };
 
 struct ZeroWrenchConfig {
   std::array<AxisRole, 6> roles = {AxisRole::kRegulate, AxisRole::kRegulate, AxisRole::kFeed,
@@ -60,37 +59,6 @@ struct ZeroWrenchConfig {
   double fdot_cutoff_hz = 15.0;      // H for Ḟ_ext
   double pd_sign = 1.0;        // F_ext as the PD reads it: +1 the wrench on the robot, −1 the robot's
   double observer_sign = 1.0;  // F_ext as the observers read it (same convention)
-  TaskFrame task_frame = TaskFrame::kBase;
-  bool compensate_jdot_qdot = true;
-  double nullspace_stiffness = 10.0;  // [N m/rad]
-  double nullspace_damping = 2.0;     // [N m s/rad]
-};
-
-// Per-cycle bookkeeping of the port between robot and environment (paper sec. V):
-// port power F_extᵀẋ, E_port = ∫ F_extᵀẋ dt, storage S = ½ ẋᵀ Λ̂ ẋ, and the
-// passivity residual ρ = (S − S(0)) − E_port (ρ > 0: the loop injected energy).
-class PassivityMonitor {
- public:
-  void reset() { started_ = false; E_port_ = rho_ = power_ = 0.0; }
-  void update(const Vector6& F_ext, const Vector6& xdot, const Matrix6& Lambda_hat, double dt) {
-    power_ = F_ext.dot(xdot);
-    storage_ = 0.5 * xdot.dot(Lambda_hat * xdot);
-    if (!started_) {
-      S0_ = storage_;
-      started_ = true;
-    } else {
-      E_port_ += power_ * dt;
-    }
-    rho_ = (storage_ - S0_) - E_port_;
-  }
-  double portPower() const { return power_; }
-  double portEnergy() const { return E_port_; }
-  double storage() const { return storage_; }
-  double residual() const { return rho_; }
-
- private:
-  bool started_ = false;
-  double power_ = 0.0, E_port_ = 0.0, storage_ = 0.0, S0_ = 0.0, rho_ = 0.0;
 };
 
 // The task-space law alone (no robot): wrench, velocity and Λ̂ in, applied wrench
@@ -115,6 +83,22 @@ class ZeroWrenchLaw {
   Vector6 regulate_mask_ = Vector6::Zero();
   FirstOrderFilter<6> fdot_, accel_, q_filter_, l1_ext_, l2_ext_, l1_cmd_, l2_cmd_;
   Vector6 d_hat_ = Vector6::Zero(), xddot_ = Vector6::Zero(), F_applied_ = Vector6::Zero();
+};
+
+// ZeroWrenchLaw as a TaskSpaceLaw (the hold error is the layer's pose error). Its
+// source wrench is the command on feed axes.
+class ZeroWrenchTaskLaw final : public TaskSpaceLaw {
+ public:
+  ZeroWrenchTaskLaw(const ZeroWrenchConfig& config, double period_s);
+  void reset(const TaskState& first) override;
+  const Vector6& step(const TaskState& s) noexcept override;
+  const Vector6& sourceWrench() const override { return source_; }
+  const Vector6& disturbanceEstimate() const override { return law_.disturbanceEstimate(); }
+  const ZeroWrenchLaw& law() const { return law_; }
+
+ private:
+  ZeroWrenchLaw law_;
+  Vector6 feed_mask_ = Vector6::Zero(), source_ = Vector6::Zero();
 };
 
 // Parses a role name ("regulate", "feed", "hold"); throws ConfigError naming `field`.

@@ -148,12 +148,4 @@ class PegInHoleScene {
   bool yaw_started_ = false;
 };
 
-// The scripted driver for physics tests (not part of the zoo): a stiff Cartesian
-// hold of the lateral position and the orientation the tool had at reset, and a
-// constant push along the base's −z axis:
-//   F = [K_p (p₀ − p) − D_p v  (x, y);  −push (z);  K_r e_R − D_r ω],
-//   τ = Jᵀ F + g + c + Nᵀ (K₀ (q₀ − q) − D₀ q̇)
-// Registered as "scripted" by registerSceneControllers().
-void registerSceneControllers();
-
 }  // namespace fitbench::scenes

@@ -1,4 +1,5 @@
-// The scripted driver of physics tests (see peg_in_hole.h): task-space inverse
+// The scripted driver of physics tests and of the seating phase on the rigid
+// robot (not part of the zoo's rankings): task-space inverse
 // dynamics at a control point C (e.g. the peg tip). Lateral (base x, y) and
 // rotational accelerations follow a critically damped hold of the pose at reset,
 //   a*_i = ω² e_i − 2ζω v_i,
@@ -8,22 +9,19 @@
 // coupling of Λ_C neither moves C sideways while the push accelerates it nor
 // presses it into a wall once it is stopped:
 //   F = Λ_C ([a*_x, a*_y, â_z, a*_rot] − J̇_C q̇),  then F_z = −push.
+// It shares the task-space layer's kinematics (task_space.h: skew, the
+// orientation error) but not its torque map: it is inverse dynamics at C with the
+// rotor inertias, not a wrench at T.
 #include <Eigen/Cholesky>
+#include <cmath>
 
+#include "builtin.h"
 #include "fitbench/controllers/filters.h"
-#include "fitbench/scenes/peg_in_hole.h"
+#include "fitbench/controllers/task_space.h"
 
-namespace fitbench::scenes {
+namespace fitbench::controllers {
 
 namespace {
-
-using namespace controllers;
-
-Matrix3 skew(const Vector3& r) {
-  Matrix3 S;
-  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  return S;
-}
 
 class ScriptedDriver final : public Controller {
  public:
@@ -73,8 +71,7 @@ class ScriptedDriver final : public Controller {
     // The orientation reference turns about base z at the yaw rate (screw driving).
     t_ += T_;
     const Matrix3 R_ref = Eigen::AngleAxisd(yaw_rate_ * t_, Vector3::UnitZ()).toRotationMatrix() * R0_;
-    const Eigen::AngleAxisd aa(R_ref * data_->X_BT.linear().transpose());
-    const Vector3 e_r = aa.angle() * aa.axis();
+    const Vector3 e_r = orientationError(R_ref, data_->X_BT.linear());
     Vector6 a;
     a.head<2>() = w_lat_ * w_lat_ * e_p.head<2>() - 2 * zeta_ * w_lat_ * V_C.head<2>();
     a.tail<3>() = w_rot_ * w_rot_ * e_r - 2 * zeta_ * w_rot_ * (w - Vector3(0, 0, yaw_rate_));
@@ -103,10 +100,10 @@ class ScriptedDriver final : public Controller {
 
 }  // namespace
 
-void registerSceneControllers() {
-  auto& reg = ControllerRegistry::instance();
-  if (reg.find("scripted")) return;
-  reg.add({"scripted",
+namespace builtin {
+
+ControllerInfo scriptedInfo() {
+  return {"scripted",
            "physics-test driver (not part of the zoo): task-space inverse dynamics holding the reset pose laterally "
            "and in orientation at a control point, with a constant push along base -z",
            {{"push_N", "20", "push along base -z [N]"},
@@ -115,10 +112,12 @@ void registerSceneControllers() {
             {"omega_rot", "100", "bandwidth of the orientation hold [rad/s]"},
             {"zeta", "1", "damping ratio of both holds"},
             {"point_offset_m", "0", "control point along the tool z from the TCP [m] (the peg tip: its length)"},
-            {"yaw_rate_rad_s", "0", "the orientation reference turns about base z at this rate [rad/s] (screws)"}},
+            {"yaw_rate_rad_s", "0", "the orientation reference turns about base z at this rate [rad/s] (screws)"},
+            {"armature", "0,0,0,0,0,0,0", "rotor inertias added to M's diagonal [kg m^2] (7 values)"}},
            [](const Params& p, std::shared_ptr<const RobotModel> m, double T) -> std::unique_ptr<Controller> {
              return std::make_unique<ScriptedDriver>(std::move(m), p, T);
-           }});
+           }};
 }
 
-}  // namespace fitbench::scenes
+}  // namespace builtin
+}  // namespace fitbench::controllers

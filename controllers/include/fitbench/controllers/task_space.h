@@ -1,0 +1,193 @@
+// The task-space layer shared by the zoo's Cartesian controllers.
+//
+// Task frame K: origin at the tool centre point T, axes of the base B (default) or
+// of the tool T. Task axes in order [Fx, Fy, Fz, Tx, Ty, Tz] (twists [v; ω]).
+// Each cycle the layer turns what the controller receives (encoders, wrist F/T)
+// into a TaskState, and turns the law's task wrench F_K back into joint torques:
+//   q̇ = H₁(q) (filtered differentiator), ẋ_K = R_KB J q̇,
+//   F_ext_K: the sensor wrench moved from S to T and rotated into K,
+//   e_K: pose error, reference (the pose at reset) minus actual, rotation as a
+//        rotation vector,
+//   Λ_K: the task inertia rotated into K,
+//   τ = Jᵀ (F_B − Λ J̇q̇) + g + c + Nᵀ τ₀,  Nᵀ = I − Jᵀ Λ J M⁻¹,
+//   τ₀ = K₀ (q_reset − q) − D₀ q̇ (posture of the redundant seventh joint).
+// The layer also keeps the passivity monitor of the robot–environment port and
+// the Diagnostics every task-space controller exposes.
+//
+// A TaskSpaceLaw maps a TaskState to a task wrench; TaskSpaceController is a law
+// on the layer. The laws of the zoo (zero_wrench.h, impedance.h, admittance.h,
+// hybrid.h, spiral_search.h, passivity_control.h) are all TaskSpaceLaws, so a
+// user's law is one class and a registration (README, "Adding a controller").
+#pragma once
+
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "fitbench/controllers/controller.h"
+#include "fitbench/controllers/filters.h"
+
+namespace fitbench::controllers {
+
+enum class TaskFrame { kBase, kTool };
+
+// Per-cycle bookkeeping of the port between robot and environment (paper sec. V):
+// port power F_extᵀẋ, E_port = ∫ F_extᵀẋ dt, storage S = ½ ẋᵀ Λ̂ ẋ, and the
+// passivity residual ρ = (S − S(0)) − E_port (ρ > 0: the loop injected energy).
+class PassivityMonitor {
+ public:
+  void reset() { started_ = false; E_port_ = rho_ = power_ = 0.0; }
+  void update(const Vector6& F_ext, const Vector6& xdot, const Matrix6& Lambda_hat, double dt) {
+    power_ = F_ext.dot(xdot);
+    storage_ = 0.5 * xdot.dot(Lambda_hat * xdot);
+    if (!started_) {
+      S0_ = storage_;
+      started_ = true;
+    } else {
+      E_port_ += power_ * dt;
+    }
+    rho_ = (storage_ - S0_) - E_port_;
+  }
+  double portPower() const { return power_; }
+  double portEnergy() const { return E_port_; }
+  double storage() const { return storage_; }
+  double residual() const { return rho_; }
+
+ private:
+  bool started_ = false;
+  double power_ = 0.0, E_port_ = 0.0, storage_ = 0.0, S0_ = 0.0, rho_ = 0.0;
+};
+
+// What a task-space law sees each cycle, all in K.
+struct TaskState {
+  double t_s = 0.0;                     // since the controller's reset
+  double period_s = 1e-3;
+  Vector6 F_ext_K = Vector6::Zero();    // the environment's wrench on the robot, at T
+  Vector6 xdot_K = Vector6::Zero();     // task velocity estimate
+  Vector6 error_K = Vector6::Zero();    // pose at reset minus actual pose
+  Matrix6 Lambda_K = Matrix6::Identity();  // task inertia estimate
+};
+
+// A task-space law: TaskState in, task wrench on the robot (in K) out.
+class TaskSpaceLaw {
+ public:
+  virtual ~TaskSpaceLaw() = default;
+  virtual void reset(const TaskState& first) = 0;
+  // Real-time safe: no allocation, lock, I/O or exception.
+  virtual const Vector6& step(const TaskState& s) noexcept = 0;
+  // The part of the last command that is a set-point source by design (a feed
+  // wrench, a force set-point): outside the network a passivity observer watches
+  // (passivity_control.h). Zero by default.
+  virtual const Vector6& sourceWrench() const { return zero_; }
+  virtual const Vector6& disturbanceEstimate() const { return zero_; }
+
+ private:
+  Vector6 zero_ = Vector6::Zero();
+};
+
+struct TaskSpaceOptions {
+  TaskFrame task_frame = TaskFrame::kBase;
+  bool compensate_jdot_qdot = true;
+  double velocity_cutoff_hz = 100.0;  // H₁: encoders -> q̇
+  double nullspace_stiffness = 10.0;  // K₀ [N m/rad]
+  double nullspace_damping = 2.0;     // D₀ [N m s/rad]
+};
+
+// Parameter keys the layer reads, and their listing; a law's factory merges them
+// with its own (each law rejects what neither knows).
+const std::set<std::string>& taskSpaceParamKeys();
+std::vector<ParamInfo> taskSpaceParamInfos(const TaskSpaceOptions& defaults);
+TaskSpaceOptions taskSpaceOptionsFrom(const Params& p, TaskSpaceOptions defaults);  // throws ConfigError
+
+class TaskSpaceLayer {
+ public:
+  TaskSpaceLayer(std::shared_ptr<const RobotModel> model, const TaskSpaceOptions& options, double period_s);
+
+  // Takes the pose and posture at `first` as the references.
+  void reset(const ControllerInput& first);
+  // Fills state(); false if the model failed.
+  bool sense(const ControllerInput& in) noexcept;
+  const TaskState& state() const { return state_; }
+  // τ from the task wrench F_K (in K) with the posture term; also updates the
+  // passivity monitor and the diagnostics. False if τ is not finite.
+  bool torques(const ControllerInput& in, const Vector6& F_K, const Vector6& d_hat_K, Vector7& tau) noexcept;
+  const Diagnostics& diagnostics() const { return diag_; }
+  const TaskSpaceOptions& options() const { return opt_; }
+  // The sensor wrench (at S, in S) at T in K, with the current kinematics.
+  Vector6 toTask(const Vector6& F_S) const;
+
+ private:
+  void computeTaskRotation();
+
+  std::shared_ptr<const RobotModel> model_;
+  std::unique_ptr<RobotModelData> data_;
+  TaskSpaceOptions opt_;
+  FirstOrderFilter<kNumJoints> qdot_;
+  PassivityMonitor passivity_;
+  Diagnostics diag_;
+  TaskState state_;
+  Vector7 qd_ = Vector7::Zero();
+  Vector7 q_ref_ = Vector7::Zero();
+  Isometry3 X_BT_ref_ = Isometry3::Identity();
+  Matrix3 R_BK_ = Matrix3::Identity();
+  double t0_ = 0.0;
+};
+
+// A law on the layer: the shape of every task-space controller of the zoo.
+class TaskSpaceController final : public Controller {
+ public:
+  TaskSpaceController(std::shared_ptr<const RobotModel> model, const TaskSpaceOptions& options,
+                      std::unique_ptr<TaskSpaceLaw> law, double period_s);
+  void reset(const ControllerInput& first) override;
+  UpdateStatus update(const ControllerInput& in, Vector7& tau) noexcept override;
+  const Diagnostics* diagnostics() const override { return &layer_.diagnostics(); }
+  const TaskSpaceLaw& law() const { return *law_; }
+
+ private:
+  TaskSpaceLayer layer_;
+  std::unique_ptr<TaskSpaceLaw> law_;
+};
+
+// Builds a law from its parameters (ConfigError on a bad or unknown one).
+using TaskLawFactory = std::function<std::unique_ptr<TaskSpaceLaw>(const Params&, double period_s)>;
+
+struct TaskLawInfo {
+  std::string name;
+  std::string description;
+  std::vector<ParamInfo> params;  // the law's own (the layer's are added by taskSpaceControllerInfo)
+  std::set<std::string> keys;     // its own parameter keys
+  TaskLawFactory create;
+  TaskSpaceOptions layer_defaults;
+};
+
+// The controller registration of a law on the layer: its listing holds the law's
+// parameters and the layer's; unknown keys are rejected naming them.
+ControllerInfo taskSpaceControllerInfo(const TaskLawInfo& law);
+
+// Task-space laws by name, for controllers that wrap another law (tdpc). The
+// built-in laws are registered on first use.
+class TaskLawRegistry {
+ public:
+  static TaskLawRegistry& instance();
+  void add(TaskLawInfo info);  // throws ConfigError if the name is taken
+  const TaskLawInfo* find(const std::string& name) const;
+  std::vector<std::string> names() const;
+
+ private:
+  TaskLawRegistry();
+  std::vector<TaskLawInfo> infos_;
+};
+
+// Small kinematic helpers of the layer, shared with the scripted driver.
+Matrix3 skew(const Vector3& r);
+// Rotation vector of R_ref R_actualᵀ (the orientation error, in the frame of both).
+Vector3 orientationError(const Matrix3& R_ref, const Matrix3& R_actual);
+
+// Parameter readers for laws: exactly 6 values (per task axis) or the fallback;
+// finite, and >= 0 where asked. Errors name the key and the index.
+Vector6 axisParam(const Params& p, const std::string& key, const Vector6& fallback, bool non_negative);
+std::string axisText(const Vector6& v);  // "a,b,c,d,e,f" for listings
+std::string numberText(double x);       // "%g"
+
+}  // namespace fitbench::controllers

@@ -1,0 +1,67 @@
+#include "fitbench/controllers/spiral_search.h"
+
+#include <cmath>
+
+#include "builtin.h"
+
+namespace fitbench::controllers {
+
+SpiralSearchLaw::SpiralSearchLaw(const SpiralSearchConfig& c) : cfg_(c), impedance_(c.impedance) {
+  for (const auto& [v, name] : {std::pair{c.pitch_m, "pitch_m"}, std::pair{c.speed_m_s, "speed_m_s"},
+                                std::pair{c.max_radius_m, "max_radius_m"}, std::pair{c.drop_m, "drop_m"}})
+    if (!(v > 0) || !std::isfinite(v))
+      throw ConfigError(std::string("controller parameter '") + name + "': must be finite and > 0, got " +
+                        numberText(v));
+}
+
+void SpiralSearchLaw::reset(const TaskState&) {
+  searching_ = true;
+  theta_ = 0.0;
+  offset_.setZero();
+}
+
+const Vector6& SpiralSearchLaw::step(const TaskState& s) noexcept {
+  // Sinking along the insertion axis: the pose error on z (reset minus actual).
+  if (searching_ && s.error_K(2) >= cfg_.drop_m) {
+    searching_ = false;
+    offset_.head<2>() = -s.error_K.head<2>();  // the set-point stays where the tool is
+  }
+  if (searching_) {
+    const double a = cfg_.pitch_m / (2 * M_PI);
+    theta_ += cfg_.speed_m_s * s.period_s / (a * std::sqrt(1.0 + theta_ * theta_));
+    if (a * theta_ > cfg_.max_radius_m) theta_ = 0.0;
+    offset_(0) = a * theta_ * std::cos(theta_);
+    offset_(1) = a * theta_ * std::sin(theta_);
+  }
+  return impedance_.stepAbout(s, offset_);
+}
+
+namespace builtin {
+
+TaskLawInfo spiralSearchLaw() {
+  const SpiralSearchConfig d;
+  std::vector<ParamInfo> params = impedanceParamInfos(d.impedance);
+  params.push_back({"pitch_m", numberText(d.pitch_m), "radial growth of the spiral per turn [m] (assumed)"});
+  params.push_back({"speed_m_s", numberText(d.speed_m_s), "set-point speed along the spiral [m/s] (assumed)"});
+  params.push_back({"max_radius_m", numberText(d.max_radius_m), "radius at which the spiral restarts [m] (assumed)"});
+  params.push_back({"drop_m", numberText(d.drop_m), "sinking below the reset pose that ends the search [m] (assumed)"});
+  std::set<std::string> keys = impedanceParamKeys();
+  keys.insert({"pitch_m", "speed_m_s", "max_radius_m", "drop_m"});
+  return {"spiral_search",
+          "industrial spiral search: impedance with an Archimedean spiral set-point in the entry plane and a feed, "
+          "until the tool sinks into the hole",
+          params, keys,
+          [d](const Params& p, double) -> std::unique_ptr<TaskSpaceLaw> {
+            SpiralSearchConfig c = d;
+            c.impedance = impedanceConfigFrom(p, d.impedance);
+            c.pitch_m = p.scalar("pitch_m", c.pitch_m);
+            c.speed_m_s = p.scalar("speed_m_s", c.speed_m_s);
+            c.max_radius_m = p.scalar("max_radius_m", c.max_radius_m);
+            c.drop_m = p.scalar("drop_m", c.drop_m);
+            return std::make_unique<SpiralSearchLaw>(c);
+          },
+          TaskSpaceOptions{}};
+}
+
+}  // namespace builtin
+}  // namespace fitbench::controllers

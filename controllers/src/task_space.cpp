@@ -1,0 +1,246 @@
+#include "fitbench/controllers/task_space.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "builtin.h"
+
+namespace fitbench::controllers {
+
+Matrix3 skew(const Vector3& r) {
+  Matrix3 S;
+  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return S;
+}
+
+Vector3 orientationError(const Matrix3& R_ref, const Matrix3& R_actual) {
+  const Eigen::AngleAxisd aa(R_ref * R_actual.transpose());
+  return aa.angle() * aa.axis();
+}
+
+std::string numberText(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  return b;
+}
+
+std::string axisText(const Vector6& v) {
+  std::string s;
+  for (int i = 0; i < 6; ++i) s += (i ? "," : "") + numberText(v(i));
+  return s;
+}
+
+Vector6 axisParam(const Params& p, const std::string& key, const Vector6& fallback, bool non_negative) {
+  const std::vector<double> v = p.vector(key, {});
+  if (v.empty()) return fallback;
+  if (v.size() != 6)
+    throw ConfigError("controller parameter '" + key + "': expected 6 values (Fx,Fy,Fz,Tx,Ty,Tz), got " +
+                      std::to_string(v.size()));
+  Vector6 out;
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(v[i]) || (non_negative && v[i] < 0.0))
+      throw ConfigError("controller parameter '" + key + "[" + std::to_string(i) + "]': must be finite" +
+                        (non_negative ? " and >= 0" : "") + ", got " + numberText(v[i]));
+    out(i) = v[i];
+  }
+  return out;
+}
+
+const std::set<std::string>& taskSpaceParamKeys() {
+  static const std::set<std::string> keys = {"task_frame", "compensate_jdot_qdot", "velocity_cutoff_hz",
+                                             "nullspace_stiffness", "nullspace_damping"};
+  return keys;
+}
+
+std::vector<ParamInfo> taskSpaceParamInfos(const TaskSpaceOptions& d) {
+  return {
+      {"velocity_cutoff_hz", numberText(d.velocity_cutoff_hz), "differentiator H1, encoders -> q' [Hz]"},
+      {"task_frame", d.task_frame == TaskFrame::kBase ? "base" : "tool",
+       "orientation of the task axes at the TCP: base or tool"},
+      {"compensate_jdot_qdot", d.compensate_jdot_qdot ? "1" : "0", "subtract Lambda Jdot qdot from the task command (1/0)"},
+      {"nullspace_stiffness", numberText(d.nullspace_stiffness), "posture stiffness [N m/rad]"},
+      {"nullspace_damping", numberText(d.nullspace_damping), "posture damping [N m s/rad]"},
+  };
+}
+
+TaskSpaceOptions taskSpaceOptionsFrom(const Params& p, TaskSpaceOptions o) {
+  o.velocity_cutoff_hz = p.scalar("velocity_cutoff_hz", o.velocity_cutoff_hz);
+  o.compensate_jdot_qdot = p.scalar("compensate_jdot_qdot", o.compensate_jdot_qdot ? 1 : 0) != 0.0;
+  o.nullspace_stiffness = p.scalar("nullspace_stiffness", o.nullspace_stiffness);
+  o.nullspace_damping = p.scalar("nullspace_damping", o.nullspace_damping);
+  const std::string frame = p.string("task_frame", o.task_frame == TaskFrame::kBase ? "base" : "tool");
+  if (frame == "base")
+    o.task_frame = TaskFrame::kBase;
+  else if (frame == "tool")
+    o.task_frame = TaskFrame::kTool;
+  else
+    throw ConfigError("controller parameter 'task_frame': expected base or tool, got '" + frame + "'");
+  return o;
+}
+
+namespace {
+
+FirstOrderFilter<kNumJoints> velocityFilter(const TaskSpaceOptions& o, double T) {
+  try {
+    checkCutoff(o.velocity_cutoff_hz, T, "velocity_cutoff_hz");
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("controller parameter ") + e.what());
+  }
+  return makeDifferentiator<kNumJoints>(o.velocity_cutoff_hz, T);
+}
+
+}  // namespace
+
+TaskSpaceLayer::TaskSpaceLayer(std::shared_ptr<const RobotModel> model, const TaskSpaceOptions& options,
+                               double period_s)
+    : model_(std::move(model)), data_(model_->createData()), opt_(options), qdot_(velocityFilter(options, period_s)) {
+  if (!(opt_.nullspace_stiffness >= 0.0) || !(opt_.nullspace_damping >= 0.0) ||
+      !std::isfinite(opt_.nullspace_stiffness) || !std::isfinite(opt_.nullspace_damping))
+    throw ConfigError("controller parameters 'nullspace_stiffness' and 'nullspace_damping' must be >= 0");
+  state_.period_s = period_s;
+}
+
+void TaskSpaceLayer::computeTaskRotation() {
+  R_BK_ = opt_.task_frame == TaskFrame::kBase ? Matrix3::Identity() : Matrix3(data_->X_BT.linear());
+}
+
+Vector6 TaskSpaceLayer::toTask(const Vector6& F_S) const {
+  const Matrix3 R_BS = data_->X_BS.linear();
+  const Vector3 f_B = R_BS * F_S.head<3>();
+  const Vector3 p_SoTo_B = data_->X_BT.translation() - data_->X_BS.translation();
+  const Vector3 n_B = R_BS * F_S.tail<3>() - p_SoTo_B.cross(f_B);
+  Vector6 F_K;
+  F_K << R_BK_.transpose() * f_B, R_BK_.transpose() * n_B;
+  return F_K;
+}
+
+void TaskSpaceLayer::reset(const ControllerInput& first) {
+  q_ref_ = first.q_rad;
+  qdot_.reset(first.q_rad, Vector7::Zero());
+  qd_.setZero();
+  model_->compute(first.q_rad, Vector7::Zero(), *data_, RobotModel::kPoses);
+  X_BT_ref_ = data_->X_BT;
+  computeTaskRotation();
+  t0_ = first.t_s;
+  state_.t_s = 0.0;
+  state_.F_ext_K = toTask(first.F_ext_S);
+  state_.xdot_K.setZero();
+  state_.error_K.setZero();
+  passivity_.reset();
+  diag_ = Diagnostics{};
+}
+
+bool TaskSpaceLayer::sense(const ControllerInput& in) noexcept {
+  qd_ = qdot_.step(in.q_rad);
+  if (!model_->compute(in.q_rad, qd_, *data_, RobotModel::kTaskSpace)) return false;
+  computeTaskRotation();
+  const auto R6 = [&](const Vector6& v_B) {
+    Vector6 v_K;
+    v_K << R_BK_.transpose() * v_B.head<3>(), R_BK_.transpose() * v_B.tail<3>();
+    return v_K;
+  };
+  state_.t_s = in.t_s - t0_;
+  state_.period_s = in.period_s;
+  state_.xdot_K = R6(data_->J * qd_);
+  // Λ in K: R_KBᵀ blocks (identity for the base frame, the default).
+  if (opt_.task_frame == TaskFrame::kBase) {
+    state_.Lambda_K = data_->Lambda;
+  } else {
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 2; ++c)
+        state_.Lambda_K.block<3, 3>(3 * r, 3 * c) = R_BK_.transpose() * data_->Lambda.block<3, 3>(3 * r, 3 * c) * R_BK_;
+  }
+  Vector6 err_B;
+  err_B.head<3>() = X_BT_ref_.translation() - data_->X_BT.translation();
+  err_B.tail<3>() = orientationError(X_BT_ref_.linear(), data_->X_BT.linear());
+  state_.error_K = R6(err_B);
+  state_.F_ext_K = toTask(in.F_ext_S);
+  return true;
+}
+
+bool TaskSpaceLayer::torques(const ControllerInput& in, const Vector6& F_K, const Vector6& d_hat_K,
+                             Vector7& tau) noexcept {
+  Vector6 F_B;
+  F_B << R_BK_ * F_K.head<3>(), R_BK_ * F_K.tail<3>();
+  if (opt_.compensate_jdot_qdot) F_B -= data_->Lambda * data_->Jdot_qdot;
+  // Dynamically consistent null space, applied to τ₀ without forming the 7×7
+  // projector: Nᵀτ₀ = τ₀ − Jᵀ Λ (M⁻¹Jᵀ)ᵀ τ₀.
+  const Vector7 tau0 = opt_.nullspace_stiffness * (q_ref_ - in.q_rad) - opt_.nullspace_damping * qd_;
+  const Vector6 lambda_tau0 = data_->Lambda * data_->jacobianMinv(tau0);
+  tau = data_->J.transpose() * (F_B - lambda_tau0) + data_->g + data_->c + tau0;
+
+  passivity_.update(state_.F_ext_K, state_.xdot_K, state_.Lambda_K, in.period_s);  // the physical port
+  diag_.F_ext_K = state_.F_ext_K;
+  diag_.F_cmd_K = F_K;
+  diag_.d_hat_K = d_hat_K;
+  diag_.xdot_K = state_.xdot_K;
+  diag_.port_power_W = passivity_.portPower();
+  diag_.port_energy_J = passivity_.portEnergy();
+  diag_.storage_J = passivity_.storage();
+  diag_.passivity_residual_J = passivity_.residual();
+  return tau.allFinite();
+}
+
+TaskSpaceController::TaskSpaceController(std::shared_ptr<const RobotModel> model, const TaskSpaceOptions& options,
+                                         std::unique_ptr<TaskSpaceLaw> law, double period_s)
+    : layer_(std::move(model), options, period_s), law_(std::move(law)) {
+  if (!law_) throw ConfigError("task-space controller without a law");
+}
+
+void TaskSpaceController::reset(const ControllerInput& first) {
+  layer_.reset(first);
+  law_->reset(layer_.state());
+}
+
+UpdateStatus TaskSpaceController::update(const ControllerInput& in, Vector7& tau) noexcept {
+  if (!layer_.sense(in)) return UpdateStatus::kModelFailure;
+  const Vector6& F_K = law_->step(layer_.state());
+  return layer_.torques(in, F_K, law_->disturbanceEstimate(), tau) ? UpdateStatus::kOk : UpdateStatus::kNonFinite;
+}
+
+ControllerInfo taskSpaceControllerInfo(const TaskLawInfo& law) {
+  std::vector<ParamInfo> params = law.params;
+  std::set<std::string> own;
+  for (const auto& p : params) own.insert(p.name);
+  for (auto& p : taskSpaceParamInfos(law.layer_defaults))
+    if (!own.count(p.name)) params.push_back(std::move(p));
+  std::set<std::string> known = law.keys;
+  known.insert(taskSpaceParamKeys().begin(), taskSpaceParamKeys().end());
+  return {law.name, law.description, params,
+          [law, known](const Params& p, std::shared_ptr<const RobotModel> model,
+                       double period_s) -> std::unique_ptr<Controller> {
+            p.rejectUnknown(known, law.name);
+            return std::make_unique<TaskSpaceController>(std::move(model),
+                                                         taskSpaceOptionsFrom(p, law.layer_defaults),
+                                                         law.create(p, period_s), period_s);
+          }};
+}
+
+TaskLawRegistry::TaskLawRegistry() {
+  for (auto& info : builtin::taskLawInfos()) add(std::move(info));
+}
+
+TaskLawRegistry& TaskLawRegistry::instance() {
+  static TaskLawRegistry registry;
+  return registry;
+}
+
+void TaskLawRegistry::add(TaskLawInfo info) {
+  if (find(info.name)) throw ConfigError("task-space law '" + info.name + "' is already registered");
+  if (!info.create) throw ConfigError("task-space law '" + info.name + "' has no factory");
+  infos_.push_back(std::move(info));
+}
+
+const TaskLawInfo* TaskLawRegistry::find(const std::string& name) const {
+  auto it = std::find_if(infos_.begin(), infos_.end(), [&](const TaskLawInfo& i) { return i.name == name; });
+  return it == infos_.end() ? nullptr : &*it;
+}
+
+std::vector<std::string> TaskLawRegistry::names() const {
+  std::vector<std::string> n;
+  for (const auto& i : infos_) n.push_back(i.name);
+  return n;
+}
+
+}  // namespace fitbench::controllers

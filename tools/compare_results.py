@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Compare the physics of two results databases, episode by episode.
+
+Episodes are matched by their configuration (config_json without the code
+version); every outcome and metric column is compared exactly (as stored, to
+the last bit). Timing columns (wall time, real-time factor, latency) and the
+bookkeeping columns (key, code version, dates, trace path) are not physics and
+are skipped. Exit 0: the same episodes with identical results; 1: differences
+(listed); 2: bad input.
+
+  tools/compare_results.py BEFORE.db AFTER.db [--suite NAME]
+"""
+import argparse
+import json
+import sqlite3
+import sys
+
+SKIP = {"key", "code_version", "started_at", "finished_at", "trace_path", "wall_time_s", "rtf",
+        "latency_p50_us", "latency_p99_us", "latency_p999_us", "latency_max_us", "over_budget", "config_json"}
+
+
+def load(path, suite):
+    try:
+        con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+        cur = con.execute("SELECT * FROM episodes" + (" WHERE suite = ?" if suite else ""),
+                          (suite,) if suite else ())
+    except sqlite3.Error as e:
+        print(f"compare_results: {path}: {e}", file=sys.stderr)
+        sys.exit(2)
+    cols = [d[0] for d in cur.description]
+    rows = {}
+    for r in cur:
+        rec = dict(zip(cols, r))
+        cfg = json.loads(rec["config_json"])
+        cfg.pop("code_version", None)
+        ident = json.dumps(cfg, sort_keys=True)
+        rows[ident] = {k: v for k, v in rec.items() if k not in SKIP}
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("before")
+    ap.add_argument("after")
+    ap.add_argument("--suite")
+    a = ap.parse_args()
+    before, after = load(a.before, a.suite), load(a.after, a.suite)
+    problems = []
+    for ident in sorted(set(before) | set(after)):
+        if ident not in after:
+            problems.append(f"only in {a.before}: {ident}")
+        elif ident not in before:
+            problems.append(f"only in {a.after}: {ident}")
+        else:
+            for k, v in before[ident].items():
+                w = after[ident].get(k)
+                if v != w and not (v != v and w != w):  # NaN equals NaN here
+                    problems.append(f"{ident}: {k} {v!r} -> {w!r}")
+    for p in problems[:50]:
+        print(p)
+    n = len(set(before) & set(after))
+    print(f"compare_results: {n} episodes in both, {len(problems)} differences")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
