@@ -6,7 +6,7 @@ defaults:
   diameter_mm: 20
   time_limit_s: 3
 sweep:
-  controller: [pd_l, pd_h, cwdob, dwdob]
+  controller: [pd_l, pd_h, cwdob, dwdob, impedance, admittance, hybrid, spiral_search, tdpc]
   fit: [H7/g6, H7/h6, H7/p6]
   realization: [max_material, min_material]
   misalign_rad: [[0, 0], [0.01, 0.01]]

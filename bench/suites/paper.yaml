@@ -13,13 +13,13 @@ sweeps:
   # Experiment 1: every controller from the same initial pose (table I), traced
   # for the report's wrench, depth and passivity plots.
   - group: exp1
-    controller: [pd_l, pd_h, cwdob, dwdob]
+    controller: [pd_l, pd_h, cwdob, dwdob, impedance, admittance, hybrid, spiral_search, tdpc]
     misalign_rad: [0.02, 0.02]
     trace: true
   # Experiment 2: 15 distinct initial angular misalignments for every controller
   # (|w| = 10, 20, 30 mrad in five directions each; the paper does not list its 15).
   - group: exp2
-    controller: [pd_l, pd_h, cwdob, dwdob]
+    controller: [pd_l, pd_h, cwdob, dwdob, impedance, admittance, hybrid, spiral_search, tdpc]
     trace: true
     misalign_rad:
       - [0.0100, 0.0000]

@@ -21,6 +21,14 @@ sweeps:
     controller: [pd_l, pd_h, cwdob, dwdob]
     misalign_rad: [[0, 0], [0.0087, 0], [0.026, 0]]
     params: {feed: [0, 0, -5, 0, 0, 0]}
+  # The classic task-space laws with their own defaults and the 5 N feed (the
+  # spindle turns the screw; the controller holds and feeds).
+  - group: zoo
+    trace: true
+    scene: [screw_m4, screw_m6, screw_m8]
+    controller: [impedance, admittance, hybrid, spiral_search, tdpc]
+    misalign_rad: [[0, 0], [0.0087, 0], [0.026, 0]]
+    params: {feed: [0, 0, -5, 0, 0, 0]}
   - group: lateral_hold
     label: lateral_hold
     trace: true

@@ -1,0 +1,371 @@
+// The classic task-space laws on the analytic plant (task_plant.h): each law's
+// defining property, measured from the motion it produces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "fitbench/controllers/admittance.h"
+#include "fitbench/controllers/hybrid.h"
+#include "fitbench/controllers/impedance.h"
+#include "fitbench/controllers/passivity_control.h"
+#include "fitbench/controllers/spiral_search.h"
+#include "fitbench/controllers/zero_wrench.h"
+#include "task_plant.h"
+#include "test_support.h"
+
+namespace fitbench::controllers {
+namespace {
+
+using analytic::Plant;
+using analytic::T;
+
+// The plant's state as the layer would give it (reference pose at x = 0; the
+// exact velocity, so the law's own property is measured, not a filter's).
+TaskState stateOf(const Plant& p, int k) {
+  TaskState s;
+  s.t_s = k * T;
+  s.period_s = T;
+  s.F_ext_K = p.Fext();
+  s.xdot_K = p.v;
+  s.error_K = -p.x;
+  s.Lambda_K = p.Lambda;
+  return s;
+}
+
+template <class Law>
+void run(Plant& p, Law& law, int cycles, const std::function<void(const Plant&, const Law&, int)>& each = {}) {
+  law.reset(stateOf(p, 0));
+  for (int k = 1; k <= cycles; ++k) {
+    p.step(law.step(stateOf(p, k)));
+    if (each) each(p, law, k);
+  }
+}
+
+Plant diagonalPlant() {
+  Plant p;
+  p.Lambda = Matrix6::Zero();
+  p.Lambda.diagonal() << 3.0, 3.5, 2.5, 0.05, 0.06, 0.02;
+  p.llt.compute(p.Lambda);
+  return p;
+}
+
+// Peaks of the free response of axis i: the damped frequency and the log decrement.
+struct Ringing {
+  double omega_d = 0, zeta = 0;
+};
+Ringing ringing(const std::vector<double>& x) {
+  std::vector<std::pair<int, double>> peaks;
+  for (std::size_t k = 1; k + 1 < x.size(); ++k)
+    if (x[k] > x[k - 1] && x[k] >= x[k + 1] && x[k] > 0) peaks.emplace_back(static_cast<int>(k), x[k]);
+  Ringing r;
+  if (peaks.size() < 3) return r;
+  r.omega_d = 2 * M_PI / ((peaks[2].first - peaks[0].first) / 2.0 * T);
+  const double delta = std::log(peaks[0].second / peaks[1].second);
+  r.zeta = delta / std::sqrt(4 * M_PI * M_PI + delta * delta);
+  return r;
+}
+
+TEST(Impedance, StaticStiffnessIsK) {
+  ImpedanceConfig c;
+  c.stiffness << 150, 200, 300, 10, 12, 8;
+  c.feed.setZero();
+  Plant p;  // coupled Λ: the static deflection does not depend on it
+  const Vector6 F = (Vector6() << 3, -2, 1.5, 0.1, -0.05, 0.02).finished();
+  p.env = [F](const Vector6&, const Vector6&) { return F; };
+  ImpedanceLaw law(c);
+  run(p, law, 20000);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(p.x(i), F(i) / c.stiffness(i), 1e-6 * std::abs(F(i) / c.stiffness(i))) << i;
+}
+
+TEST(Impedance, FreeResponseRingsAtSqrtKOverLambdaWithDampingD) {
+  ImpedanceConfig c;
+  c.stiffness << 150, 150, 150, 10, 10, 10;
+  c.damping << 5, 5, 5, 0.1, 0.1, 0.1;  // lightly damped, so the ringing is measurable
+  c.feed.setZero();
+  for (int i : {0, 3}) {
+    Plant p = diagonalPlant();
+    p.x(i) = i < 3 ? 0.01 : 0.05;
+    ImpedanceLaw law(c);
+    std::vector<double> xs;
+    run<ImpedanceLaw>(p, law, 4000, [&](const Plant& q, const ImpedanceLaw&, int) { xs.push_back(q.x(i)); });
+    // Sampling: the command is held over the cycle, which delays the spring by
+    // T/2 on average and takes K T/2 off the rendered damping.
+    const double L = p.Lambda(i, i), K = c.stiffness(i), D = c.damping(i) - K * T / 2;
+    const double zeta = D / (2 * std::sqrt(K * L)), wn = std::sqrt(K / L);
+    const Ringing r = ringing(xs);
+    EXPECT_NEAR(r.omega_d, wn * std::sqrt(1 - zeta * zeta), 0.01 * wn) << i;
+    EXPECT_NEAR(r.zeta, zeta, 0.02 * zeta + 1e-3) << i;
+  }
+}
+
+TEST(Impedance, FeedAxisMovesAtFeedOverDamping) {
+  ImpedanceConfig c;  // defaults: K_z = 0, feed −20 N
+  Plant p;
+  ImpedanceLaw law(c);
+  run(p, law, 3000);
+  EXPECT_NEAR(p.v(2), c.feed(2) / c.damping(2), 1e-4 * std::abs(c.feed(2) / c.damping(2)));
+}
+
+// With the tool following the set-point exactly, the admittance's state is the
+// rendered mass–damper–spring driven by F_ext: its rest, frequency and damping.
+TEST(Admittance, RendersTheMassDamperSpring) {
+  AdmittanceConfig c;
+  c.mass << 2, 2, 2, 0.05, 0.05, 0.05;
+  c.stiffness << 150, 150, 150, 10, 10, 10;
+  c.damping << 4, 4, 4, 0.05, 0.05, 0.05;
+  c.feed.setZero();
+  AdmittanceLaw law(c, T);
+  const Vector6 F = (Vector6() << 3, -2, 1, 0.1, -0.2, 0.05).finished();
+  TaskState s;
+  s.period_s = T;
+  law.reset(s);
+  std::vector<double> y0, y3;
+  for (int k = 0; k < 30000; ++k) {
+    s.F_ext_K = F;
+    s.error_K = -law.displacement();  // x = x_d
+    s.xdot_K = law.rate();
+    law.step(s);
+    y0.push_back(law.displacement()(0) - F(0) / c.stiffness(0));
+    y3.push_back(law.displacement()(3) - F(3) / c.stiffness(3));
+  }
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(law.displacement()(i), F(i) / c.stiffness(i), 1e-4 * std::abs(F(i) / c.stiffness(i))) << i;
+  for (auto [i, ys] : {std::pair{0, &y0}, std::pair{3, &y3}}) {
+    // y − y∞ starts at −y∞ < 0 for F > 0: ring on its negative for axis 0.
+    std::vector<double> e = *ys;
+    if (F(i) > 0)
+      for (double& v : e) v = -v;
+    const double wn = std::sqrt(c.stiffness(i) / c.mass(i)), zeta = c.damping(i) / (2 * std::sqrt(c.stiffness(i) * c.mass(i)));
+    const Ringing r = ringing(e);
+    EXPECT_NEAR(r.omega_d, wn * std::sqrt(1 - zeta * zeta), 0.01 * wn) << i;
+    EXPECT_NEAR(r.zeta, zeta, 0.03 * zeta + 1e-3) << i;
+  }
+}
+
+// On the plant the outer spring and the inner loop act in series.
+TEST(Admittance, StaticDeflectionIsTheSeriesOfOuterAndInnerStiffness) {
+  AdmittanceConfig c;
+  c.stiffness << 150, 150, 300, 10, 10, 10;
+  c.feed.setZero();
+  Plant p;
+  const Vector6 F = (Vector6() << 3, -2, 1.5, 0.1, -0.05, 0.02).finished();
+  p.env = [F](const Vector6&, const Vector6&) { return F; };
+  AdmittanceLaw law(c, T);
+  run(p, law, 30000);
+  for (int i = 0; i < 6; ++i) {
+    const double x = F(i) * (1 / c.stiffness(i) + 1 / c.inner_stiffness(i));
+    EXPECT_NEAR(p.x(i), x, 1e-5 * std::abs(x)) << i;
+  }
+}
+
+TEST(Admittance, FeedIsAWrenchSetPoint) {
+  AdmittanceConfig c;  // K_a,z = 0, feed −20 N
+  Plant p;
+  const double k_wall = 2e4;  // a stiff floor at z = 0
+  p.env = [k_wall](const Vector6& x, const Vector6& v) {
+    Vector6 f = Vector6::Zero();
+    if (x(2) < 0) f(2) = -k_wall * x(2) - 50 * v(2);
+    return f;
+  };
+  AdmittanceLaw law(c, T);
+  run(p, law, 20000);
+  EXPECT_NEAR(p.Fext()(2), -c.feed(2), 1e-3);
+}
+
+// Force axes track the desired wrench (integral action) against a spring wall;
+// motion axes keep the position against a constant push.
+TEST(Hybrid, TracksForceOnForceAxesAndPositionOnMotionAxes) {
+  HybridConfig c;
+  Plant p;
+  const double k_wall = 2e4;
+  p.env = [k_wall](const Vector6& x, const Vector6& v) {
+    Vector6 f = Vector6::Zero();
+    f(0) = 2.0;  // a lateral push on a motion axis
+    if (x(2) < 0) f(2) = -k_wall * x(2) - 50 * v(2);
+    return f;
+  };
+  HybridLaw law(c, T);
+  double max_integral = 0;
+  run<HybridLaw>(p, law, 20000, [&](const Plant&, const HybridLaw& l, int) {
+    max_integral = std::max(max_integral, std::abs(l.integral()(2)));
+  });
+  EXPECT_NEAR(-p.Fext()(2), c.feed(2), 1e-3);           // the robot presses with F_d
+  EXPECT_NEAR(p.x(0), 2.0 / c.stiffness(0), 1e-6);       // motion axis: x = F/K
+  EXPECT_NEAR(p.x(1), 0.0, 1e-9);
+  EXPECT_LE(max_integral, c.integral_limit(2));
+}
+
+TEST(Hybrid, IntegralIsClampedInFreeSpace) {
+  HybridConfig c;
+  Plant p;  // no wall: the force error never closes
+  HybridLaw law(c, T);
+  run(p, law, 10000);
+  EXPECT_DOUBLE_EQ(std::abs(law.integral()(2)), c.integral_limit(2));
+  // Terminal speed with the clamped integral: (F_d + k_P F_d − limit) / D_f.
+  const double v = (c.feed(2) * (1 + c.force_kp(2)) - c.integral_limit(2)) / c.force_damping(2);
+  EXPECT_NEAR(p.v(2), v, 1e-3 * std::abs(v));
+}
+
+TEST(SpiralSearch, SetPointRunsAnArchimedeanSpiralAtItsPitchAndSpeed) {
+  SpiralSearchConfig c;
+  c.max_radius_m = 1.0;  // no restart in this test
+  SpiralSearchLaw law(c);
+  TaskState s;
+  s.period_s = T;
+  law.reset(s);
+  const double a = c.pitch_m / (2 * M_PI);
+  std::vector<double> r, th;
+  double path = 0;
+  Vector6 prev = Vector6::Zero();
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    law.step(s);
+    const Vector6& o = law.setPointOffset();
+    path += (o - prev).head<2>().norm();
+    prev = o;
+    r.push_back(o.head<2>().norm());
+    th.push_back(law.angle_rad());
+    // r = a θ, and the point is at angle θ.
+    ASSERT_NEAR(r.back(), a * th.back(), 1e-12);
+    ASSERT_NEAR(o(0), r.back() * std::cos(th.back()), 1e-12);
+  }
+  // Pitch: the radius grows by `pitch` per turn.
+  EXPECT_NEAR(r.back() - a * (th.back() - 2 * M_PI), c.pitch_m, 1e-12);
+  // Speed: the path length over the time (chords of a smooth curve: within 0.1 %).
+  EXPECT_NEAR(path / (n * T), c.speed_m_s, 1e-3 * c.speed_m_s);
+  EXPECT_TRUE(law.searching());
+}
+
+TEST(SpiralSearch, RestartsAtTheMaximumRadiusAndStopsWhenTheToolSinks) {
+  SpiralSearchConfig c;
+  SpiralSearchLaw law(c);
+  TaskState s;
+  s.period_s = T;
+  law.reset(s);
+  double r_max = 0;
+  for (int k = 0; k < 20000; ++k) {
+    law.step(s);
+    r_max = std::max(r_max, law.setPointOffset().head<2>().norm());
+  }
+  EXPECT_LE(r_max, c.max_radius_m);
+  EXPECT_GT(r_max, 0.95 * c.max_radius_m);
+  // The tool sinks by the drop, 1 mm off-centre: the set-point stays where it is.
+  s.error_K << -1e-3, 0.5e-3, c.drop_m, 0, 0, 0;
+  const Vector6 F = law.step(s);
+  EXPECT_FALSE(law.searching());
+  EXPECT_NEAR(law.setPointOffset()(0), 1e-3, 1e-15);
+  EXPECT_NEAR(law.setPointOffset()(1), -0.5e-3, 1e-15);
+  EXPECT_NEAR(F(0), 0.0, 1e-12);  // no lateral pull at the hand-over
+  EXPECT_NEAR(F(2), c.impedance.feed(2), 1e-12);
+}
+
+// An active inner law (negative damping) on a spring: the observer sees the
+// energy it generates; the damper keeps the observed energy non-negative and the
+// motion from growing.
+TEST(Tdpc, DamperKeepsTheObservedEnergyNonNegative) {
+  ImpedanceConfig c;
+  c.stiffness << 150, 150, 150, 10, 10, 10;
+  c.damping << -3, -3, -3, -0.05, -0.05, -0.05;
+  c.feed.setZero();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double alpha_max : {0.0, inf}) {
+    Plant p = diagonalPlant();
+    p.x << 0.01, -0.01, 0.005, 0.02, -0.02, 0.01;
+    const double x0 = p.x.norm();
+    PassivityControlLaw law(std::make_unique<ImpedanceLaw>(c), Vector6::Constant(alpha_max));
+    double min_E = 0;
+    run<PassivityControlLaw>(p, law, 5000, [&](const Plant&, const PassivityControlLaw& l, int) {
+      min_E = std::min(min_E, l.observedEnergy().minCoeff());
+    });
+    if (alpha_max == 0.0) {
+      EXPECT_LT(min_E, -0.01) << "the observer must see the generated energy";
+      EXPECT_GT(p.x.norm(), 2 * x0) << "negative damping grows the motion";
+    } else {
+      EXPECT_GE(min_E, -1e-12);
+      EXPECT_LT(p.x.norm(), x0);
+    }
+  }
+}
+
+TEST(Tdpc, FeedIsOutsideTheObservedNetwork) {
+  ImpedanceConfig c;  // the defaults: K_z = 0, a −20 N feed that does work on the plant
+  Plant p;
+  PassivityControlLaw law(std::make_unique<ImpedanceLaw>(c), Vector6::Constant(std::numeric_limits<double>::infinity()));
+  double max_alpha_z = 0;
+  run<PassivityControlLaw>(p, law, 2000, [&](const Plant&, const PassivityControlLaw& l, int) {
+    max_alpha_z = std::max(max_alpha_z, l.damping()(2));
+  });
+  EXPECT_EQ(max_alpha_z, 0.0);
+  EXPECT_NEAR(p.v(2), c.feed(2) / c.damping(2), 1e-3 * std::abs(c.feed(2) / c.damping(2)));
+}
+
+// On the robot model: tdpc with the damper off is its inner law, bit for bit;
+// its inner law's parameters pass through and are checked.
+std::shared_ptr<const RobotModel> model() {
+  static auto m = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(testing::pandaUrdf()));
+  return m;
+}
+
+ControllerInput inputAt(int k) {
+  ControllerInput in;
+  in.t_s = k * 1e-3;
+  in.q_rad << 0, -0.3, 0, -2.2, 0, 2.0, M_PI / 4;
+  for (int i = 0; i < 7; ++i) in.q_rad(i) += 0.05 * std::sin(0.002 * k * (i + 1));
+  for (int i = 0; i < 6; ++i) in.F_ext_S(i) = (i < 3 ? 2.0 : 0.1) * std::sin(0.01 * k + i);
+  return in;
+}
+
+TEST(Tdpc, ObserverOnlyIsItsInnerLawOnTheArm) {
+  for (const char* inner : {"impedance", "pd_l", "hybrid"}) {
+    Params wrapped;
+    wrapped.setString("inner", inner);
+    wrapped.set("alpha_max", std::vector<double>(6, 0.0));
+    wrapped.set("nullspace_stiffness", 5.0);
+    Params plain;
+    plain.set("nullspace_stiffness", 5.0);
+    auto a = ControllerRegistry::instance().create("tdpc", wrapped, model(), 1e-3);
+    auto b = ControllerRegistry::instance().create(inner, plain, model(), 1e-3);
+    a->reset(inputAt(0));
+    b->reset(inputAt(0));
+    Vector7 ta, tb;
+    for (int k = 1; k < 500; ++k) {
+      a->update(inputAt(k), ta);
+      b->update(inputAt(k), tb);
+      ASSERT_EQ(ta, tb) << inner << " cycle " << k;
+    }
+  }
+  Params bad;
+  bad.setString("inner", "impedance");
+  bad.set("kp", 0.1);  // a zero-wrench gain: not impedance's
+  EXPECT_THROW(ControllerRegistry::instance().create("tdpc", bad, model(), 1e-3), ConfigError);
+  bad = Params{};
+  bad.setString("inner", "no_such_law");
+  try {
+    ControllerRegistry::instance().create("tdpc", bad, model(), 1e-3);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("inner"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TaskLaws, BadValuesAreRejectedNamingTheField) {
+  const std::vector<std::tuple<std::string, std::string, std::vector<double>>> cases = {
+      {"impedance", "stiffness", {1, 2, 3}},        {"impedance", "damping", {1, 1, 1, 1, 1, -1}},
+      {"admittance", "mass", {0, 1, 1, 1, 1, 1}},    {"hybrid", "selection", {0, 0, 0.5, 0, 0, 0}},
+      {"hybrid", "force_ki", {0, 0, -1, 0, 0, 0}},   {"spiral_search", "pitch_m", {0}},
+      {"spiral_search", "speed_m_s", {-1}},          {"tdpc", "alpha_max", {1, 1, 1, 1, 1, -1}}};
+  for (const auto& [name, key, value] : cases) {
+    Params p;
+    p.set(key, value);
+    try {
+      ControllerRegistry::instance().create(name, p, model(), 1e-3);
+      ADD_FAILURE() << name << ": bad " << key << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fitbench::controllers
