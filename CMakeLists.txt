@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(FitbenchDependencies)
 include(FitbenchIsa)
 
@@ -30,3 +31,4 @@ add_subdirectory(meshes)
 add_subdirectory(scenes)
 add_subdirectory(bench)
 add_subdirectory(tests)
+include(FitbenchInstall)

@@ -15,16 +15,18 @@ if(FITBENCH_ISA_LEVEL STREQUAL "x86-64-v3")
 endif()
 
 add_library(fitbench_bench src/episode.cpp src/outcome.cpp src/json.cpp src/suite.cpp src/results_db.cpp
-            src/leaderboard.cpp src/runner.cpp src/commands.cpp src/stats.cpp)
+            src/leaderboard.cpp src/runner.cpp src/commands.cpp src/stats.cpp src/cli_main.cpp)
 set_source_files_properties(src/episode.cpp PROPERTIES COMPILE_DEFINITIONS "FITBENCH_CODE_VERSION=\"${FITBENCH_CODE_VERSION}\"")
+set_source_files_properties(src/cli_main.cpp PROPERTIES COMPILE_DEFINITIONS "FITBENCH_PROJECT_VERSION=\"${PROJECT_VERSION}\"")
+set_target_properties(fitbench_bench PROPERTIES EXPORT_NAME bench)
 add_library(fitbench::bench ALIAS fitbench_bench)
-target_include_directories(fitbench_bench PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(fitbench_bench PUBLIC fitbench::scenes fitbench::controllers
-                      PRIVATE yaml-cpp SQLite::SQLite3 Threads::Threads fitbench_warnings)
+target_include_directories(fitbench_bench PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(fitbench_bench PUBLIC fitbench::scenes fitbench::controllers fitbench::meshes
+                      PRIVATE yaml-cpp SQLite::SQLite3 Threads::Threads CLI11::CLI11 $<BUILD_INTERFACE:fitbench_warnings>)
 
 add_executable(fitbench src/main.cpp)
-target_link_libraries(fitbench PRIVATE fitbench::bench fitbench::scenes fitbench::controllers fitbench::meshes
-                      CLI11::CLI11 fitbench_warnings)
+target_link_libraries(fitbench PRIVATE fitbench::bench fitbench_warnings)
 set_target_properties(fitbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(fitbench_micro micro/main.cpp micro/model_bench.cpp micro/controller_bench.cpp micro/parts_bench.cpp)

@@ -16,7 +16,8 @@ add_library(fitbench_controllers
   src/scripted.cpp)
 add_library(fitbench::controllers ALIAS fitbench_controllers)
 target_include_directories(fitbench_controllers PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(fitbench_controllers PROPERTIES EXPORT_NAME controllers)
 target_link_libraries(fitbench_controllers
   PUBLIC Eigen3::Eigen fitbench::common
-  PRIVATE fitbench::kdl fitbench::urdfdom fitbench_warnings)
+  PRIVATE fitbench::kdl fitbench::urdfdom $<BUILD_INTERFACE:fitbench_warnings>)

@@ -9,5 +9,6 @@ add_library(fitbench_meshes
   src/connector.cpp)
 add_library(fitbench::meshes ALIAS fitbench_meshes)
 target_include_directories(fitbench_meshes PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(fitbench_meshes PUBLIC Eigen3::Eigen fitbench::common PRIVATE assimp::assimp fitbench_warnings)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(fitbench_meshes PROPERTIES EXPORT_NAME meshes)
+target_link_libraries(fitbench_meshes PUBLIC Eigen3::Eigen fitbench::common PRIVATE assimp::assimp $<BUILD_INTERFACE:fitbench_warnings>)

@@ -17,8 +17,12 @@ add_library(fitbench_scenes
   src/latch.cpp)
 add_library(fitbench::scenes ALIAS fitbench_scenes)
 target_include_directories(fitbench_scenes PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(fitbench_scenes PROPERTIES EXPORT_NAME scenes)
 target_link_libraries(fitbench_scenes
   PUBLIC fitbench::controllers fitbench::meshes fitbench::bullet
-  PRIVATE fitbench::urdfdom yaml-cpp fitbench_warnings)
-target_compile_definitions(fitbench_scenes PUBLIC FITBENCH_DATA_DIR="${FITBENCH_DATA_DIR}")
+  PRIVATE fitbench::urdfdom yaml-cpp $<BUILD_INTERFACE:fitbench_warnings>)
+# The source tree's data: the last place dataDirectory() looks (scene_file.h);
+# tests and microbenchmarks in the build tree read it directly.
+target_compile_definitions(fitbench_scenes PRIVATE FITBENCH_SOURCE_DATA_DIR="${FITBENCH_DATA_DIR}"
+                           PUBLIC $<BUILD_INTERFACE:FITBENCH_DATA_DIR="${FITBENCH_DATA_DIR}">)

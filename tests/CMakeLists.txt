@@ -52,3 +52,7 @@ fitbench_test(rigid_reference_test bench/rigid_reference_test.cpp)
 target_link_libraries(rigid_reference_test PRIVATE fitbench::bench)
 target_compile_definitions(rigid_reference_test PRIVATE FITBENCH_ISA_LEVEL="${FITBENCH_ISA_LEVEL}")
 fitbench_test(compliance_test scenes/compliance_test.cpp)
+
+# The installed package and the user-controller example built against it.
+add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                                   ${PROJECT_SOURCE_DIR})

@@ -12,6 +12,7 @@
 #include "fitbench/bench/json.h"
 #include "fitbench/bench/leaderboard.h"
 #include "fitbench/bench/runner.h"
+#include "fitbench/scenes/scene_file.h"
 
 namespace fitbench::cli {
 
@@ -167,7 +168,7 @@ int report(const std::string& db, const std::string& suite, const std::string& o
     }
     std::fclose(f);
   }
-  const std::string script = std::string(FITBENCH_DATA_DIR) + "/tools/report.py";
+  const std::string script = scenes::dataDirectory() + "/tools/report.py";
   const char* py = std::getenv("FITBENCH_PYTHON");
   const std::string python = py ? py : (fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
   const std::string cmd = python + " '" + script + "' '" + csv + "' '" + out_dir + "'";

@@ -233,7 +233,7 @@ void expandSweep(const Ctx& c, const YAML::Node& n, const std::string& where, co
 
 std::string suitePath(const std::string& name_or_path) {
   if (name_or_path.find('/') == std::string::npos && name_or_path.find('.') == std::string::npos)
-    return std::string(FITBENCH_DATA_DIR) + "/bench/suites/" + name_or_path + ".yaml";
+    return scenes::dataDirectory() + "/bench/suites/" + name_or_path + ".yaml";
   return name_or_path;
 }
 

@@ -1,5 +1,6 @@
 #include "fitbench/scenes/scene_file.h"
 
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -245,7 +246,33 @@ SceneOverride parseSceneOverride(const std::string& text) {
   return o;
 }
 
-std::string sceneDirectory() { return std::string(FITBENCH_DATA_DIR) + "/scenes"; }
+namespace {
+std::string& dataDirectoryHint() {
+  static std::string hint;
+  return hint;
+}
+}  // namespace
+
+void setDataDirectoryHint(const std::string& dir) { dataDirectoryHint() = dir; }
+
+std::string dataDirectory() {
+  namespace fs = std::filesystem;
+  const auto holdsData = [](const fs::path& d) {
+    std::error_code ec;
+    return fs::is_directory(d / "scenes", ec) && fs::is_directory(d / "bench" / "suites", ec);
+  };
+  if (const char* env = std::getenv("FITBENCH_DATA_DIR"); env && *env) return env;
+  if (!dataDirectoryHint().empty() && holdsData(dataDirectoryHint())) return dataDirectoryHint();
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "fitbench";
+    if (holdsData(installed)) return installed.string();
+  }
+  return FITBENCH_SOURCE_DATA_DIR;
+}
+
+std::string sceneDirectory() { return dataDirectory() + "/scenes"; }
 
 std::string scenePath(const std::string& name) {
   namespace fs = std::filesystem;

@@ -30,6 +30,13 @@ SceneOverride parseSceneOverride(const std::string& text);
 // SceneError naming file, line (or the override) and key.
 PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<SceneOverride>& overrides = {});
 
+// fitbench's data (scenes/, scenes/robots/, bench/suites/, tools/report.py), the
+// first of: $FITBENCH_DATA_DIR; the hint of an installed package
+// (setDataDirectoryHint, fitbench/bench/main.h); <dir of the executable>/../share/fitbench
+// (an installed fitbench); the source tree the binary was built from.
+std::string dataDirectory();
+void setDataDirectoryHint(const std::string& dir);
+
 // The directory holding the shipped scenes, and the path of a scene by name
 // ("peg_in_hole" -> <dir>/peg_in_hole.yaml). Throws SceneError if there is none.
 std::string sceneDirectory();

@@ -1,0 +1,446 @@
+// fitbench's command line (fitbench/bench/main.h). Exit codes: 0 success, 1
+// runtime failure, 2 usage error (bad option, file or value).
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <fstream>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+#include <string>
+
+#include "fitbench/bench/episode.h"
+#include "fitbench/bench/stats.h"
+#include "fitbench/bench/suite.h"
+#include "fitbench/bench/commands.h"
+#include "fitbench/bench/main.h"
+#include "fitbench/controllers/controller.h"
+#include "fitbench/meshes/connector.h"
+#include "fitbench/meshes/iso286.h"
+#include "fitbench/meshes/mesh_io.h"
+#include "fitbench/meshes/part.h"
+#include "fitbench/meshes/thread.h"
+#include "fitbench/scenes/scene_file.h"
+#include "fitbench/scenes/simulation.h"
+
+namespace {
+
+using namespace fitbench;
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string defaultUrdf() { return scenes::dataDirectory() + "/scenes/robots/panda_ft.urdf"; }
+
+// "key=v1,v2,..." or "key=text" into Params.
+controllers::Params parseParams(const std::vector<std::string>& items) {
+  controllers::Params p;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--param '" + item + "': expected KEY=VALUE");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    std::vector<double> numbers;
+    bool numeric = !value.empty();
+    std::size_t start = 0;
+    while (numeric && start <= value.size()) {
+      const std::size_t end = std::min(value.find(',', start), value.size());
+      const std::string tok = value.substr(start, end - start);
+      char* stop = nullptr;
+      const double x = std::strtod(tok.c_str(), &stop);
+      if (tok.empty() || *stop != '\0') numeric = false;
+      numbers.push_back(x);
+      start = end + 1;
+    }
+    if (numeric)
+      p.set(key, numbers);
+    else
+      p.setString(key, value);
+  }
+  return p;
+}
+
+int runDemo(const std::string& controller_name, const controllers::Params& params, double duration_s, int substeps,
+            const std::string& urdf, bool friction) {
+  scenes::SimulationConfig cfg;
+  cfg.arm.urdf_path = urdf;
+  cfg.arm.friction.enabled = friction;
+  cfg.loop.substeps = substeps;
+  scenes::Simulation sim(cfg);
+  std::unique_ptr<controllers::Controller> ctrl;
+  try {
+    ctrl = controllers::ControllerRegistry::instance().create(controller_name, params, sim.controllerModel(),
+                                                              cfg.loop.period_s);
+  } catch (const controllers::ConfigError& e) {
+    throw UsageError(e.what());
+  }
+  const Eigen::Isometry3d X0 = sim.arm().linkPose(cfg.arm.tool_link);
+  const Eigen::Vector3d p0 = X0.translation();
+  sim.start(*ctrl);
+  const long n = static_cast<long>(duration_s / cfg.loop.period_s + 0.5);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < n; ++k)
+    if (sim.cycle(*ctrl) != controllers::UpdateStatus::kOk) throw std::runtime_error("controller update failed");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Eigen::Isometry3d X1 = sim.arm().linkPose(cfg.arm.tool_link);
+  const Eigen::Vector3d p1 = X1.translation();
+  const auto& lat = sim.updateLatencies_us();
+  std::printf("demo: %s, arm in free space, %.1f s at 1 kHz, %d physics substeps per cycle\n",
+              controller_name.c_str(), sim.time_s(), substeps);
+  std::printf("  tool drift            %.3e m, %.3e rad\n", (p1 - p0).norm(),
+              Eigen::AngleAxisd(X1.linear() * X0.linear().transpose()).angle());
+  std::printf("  F/T reading (comp.)   |F| = %.3e N\n", sim.sense().F_ext_S.head<3>().norm());
+  std::printf("  wall time             %.3f s, real-time factor %.1f\n", wall, sim.time_s() / wall);
+  std::printf("  update latency        p50 %.2f us, p99 %.2f us, max %.2f us, over 1 ms: %ld\n",
+              bench::percentile(lat, 0.5), bench::percentile(lat, 0.99), lat.empty() ? 0.0 : *std::max_element(lat.begin(), lat.end()),
+              static_cast<long>(std::count_if(lat.begin(), lat.end(), [](float x) { return x > 1000.0f; })));
+  return 0;
+}
+
+// Shortest text for a number: 20, 6.5, -13 (and never "-0").
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", x + 0.0);
+  return buf;
+}
+
+int printFit(const std::string& designation, double nominal_mm, bool json) {
+  meshes::Fit f;
+  try {
+    f = meshes::evaluateFit(designation, nominal_mm);
+  } catch (const meshes::FitError& e) {
+    throw UsageError(e.what());
+  }
+  if (json) {
+    std::printf(
+        "{\"designation\": \"%s\", \"nominal_mm\": %s, \"hole_um\": {\"lower\": %s, \"upper\": %s}, "
+        "\"shaft_um\": {\"lower\": %s, \"upper\": %s}, \"clearance_um\": {\"min\": %s, \"max\": %s}, "
+        "\"kind\": \"%s\"}\n",
+        f.designation.c_str(), num(f.nominal_mm).c_str(), num(f.hole_um.lower_um).c_str(),
+        num(f.hole_um.upper_um).c_str(), num(f.shaft_um.lower_um).c_str(), num(f.shaft_um.upper_um).c_str(),
+        num(f.min_clearance_um).c_str(), num(f.max_clearance_um).c_str(), meshes::toString(f.kind));
+    return 0;
+  }
+  std::printf("%s at %s mm (ISO 286)\n", f.designation.c_str(), num(f.nominal_mm).c_str());
+  std::printf("  hole  %-5s %8s .. %8s um\n", f.hole.str().c_str(), num(f.hole_um.lower_um).c_str(),
+              num(f.hole_um.upper_um).c_str());
+  std::printf("  shaft %-5s %8s .. %8s um\n", f.shaft.str().c_str(), num(f.shaft_um.lower_um).c_str(),
+              num(f.shaft_um.upper_um).c_str());
+  std::printf("  clearance   %8s .. %8s um (%s fit; negative = interference)\n", num(f.min_clearance_um).c_str(),
+              num(f.max_clearance_um).c_str(), meshes::toString(f.kind));
+  return 0;
+}
+
+int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, const std::vector<std::string>& formats,
+                const std::string& thread, const std::string& connector) {
+  meshes::PartPair pp;
+  meshes::ThreadedPair tp;
+  meshes::ConnectorPair cp;
+  if (!thread.empty() && !connector.empty()) throw UsageError("--thread and --connector exclude each other");
+  try {
+    if (!thread.empty())
+      tp = meshes::makeThreadedPair(thread);
+    else if (!connector.empty())
+      cp = meshes::makeConnectorPair(connector);
+    else
+      pp = meshes::makePartPair(spec);
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
+  const meshes::Part* first = !thread.empty() ? tp.screw.get() : !connector.empty() ? cp.plug.get() : pp.peg.get();
+  const meshes::Part* second = !thread.empty() ? tp.nut.get() : !connector.empty() ? cp.receptacle.get() : pp.block.get();
+  const char* first_name = !thread.empty() ? "screw" : !connector.empty() ? "plug" : "peg";
+  const char* second_name = !thread.empty() ? "nut" : !connector.empty() ? "receptacle" : "block";
+  for (const auto& f : formats)
+    if (f != "stl" && f != "obj" && f != "glb")
+      throw UsageError("--format: unknown mesh format '" + f + "' (expected stl, obj or glb)");
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create directory: " + ec.message());
+  struct Fmt {
+    const char* name;
+    const char* assimp_id;
+    const char* ext;
+  };
+  const Fmt known[] = {{"stl", "stlb", ".stl"}, {"obj", "obj", ".obj"}, {"glb", "glb2", ".glb"}};
+  std::string files;
+  for (const auto& f : formats) {
+    const Fmt* fmt = nullptr;
+    for (const auto& k : known)
+      if (f == k.name) fmt = &k;
+    for (const auto& [name, part] : {std::pair{first_name, first}, std::pair{second_name, second}}) {
+      const std::string file = std::string(name) + fmt->ext;
+      meshes::exportMesh(part->mesh(), (std::filesystem::path(out_dir) / file).string(), fmt->assimp_id, name);
+      files += std::string(files.empty() ? "" : ", ") + "\"" + file + "\"";
+    }
+  }
+  const std::string manifest = (std::filesystem::path(out_dir) / "manifest.json").string();
+  std::ofstream m(manifest);
+  if (!m) throw std::runtime_error(manifest + ": cannot write");
+  if (!connector.empty()) {
+    m << "{\"units\": \"m\", \"connector\": \"" << connector << "\", \"mating_depth_m\": "
+      << num(cp.mating_depth_m) << ", \"lateral_clearance_m\": " << num(cp.side_clearance_m)
+      << ", \"plug_triangles\": " << first->mesh().triangles.size()
+      << ", \"receptacle_triangles\": " << second->mesh().triangles.size() << ", \"files\": [" << files << "]}\n";
+    std::printf("wrote %s and %s\n", files.c_str(), manifest.c_str());
+    return 0;
+  }
+  if (!thread.empty()) {
+    const auto& d = tp.diameters;
+    m << "{\"units\": \"m\", \"thread\": \"" << thread << "\", \"pitch_m\": " << num(tp.pitch_m)
+      << ", \"classes\": \"6g/6H\",\n \"screw\": {\"major_m\": " << num(1e-3 * d.screw_major)
+      << ", \"pitch_diameter_m\": " << num(1e-3 * d.screw_pitch) << ", \"root_m\": " << num(1e-3 * d.screw_root)
+      << ", \"triangles\": " << tp.screw->mesh().triangles.size() << "},\n \"nut\": {\"minor_m\": "
+      << num(1e-3 * d.nut_minor) << ", \"pitch_diameter_m\": " << num(1e-3 * d.nut_pitch)
+      << ", \"root_m\": " << num(1e-3 * d.nut_root) << ", \"triangles\": " << tp.nut->mesh().triangles.size()
+      << "},\n \"flank_clearance_m\": " << num(tp.flank_clearance_m)
+      << ", \"tessellation_error_m\": " << num(tp.nut->tessellationError_m()) << ", \"files\": [" << files << "]}\n";
+    std::printf("wrote %s and %s\n", files.c_str(), manifest.c_str());
+    return 0;
+  }
+  const auto& pg = pp.peg_geometry;
+  const auto& hg = pp.hole_geometry;
+  m << "{\"units\": \"m\", \"shape\": \"" << (spec.shape == meshes::PairShape::kRound ? "round" : "square")
+    << "\", \"fit\": \"" << spec.fit << "\", \"nominal_mm\": " << num(spec.nominal_mm) << ", \"realization\": \""
+    << meshes::toString(spec.realization) << "\", \"seed\": " << spec.seed << ",\n"
+    << " \"peg\": {\"size_m\": " << num(pg.size_m) << ", \"length_m\": " << num(pg.length_m)
+    << ", \"chamfer_m\": " << num(pg.chamfer_m) << ", \"triangles\": " << pp.peg->mesh().triangles.size() << "},\n"
+    << " \"block\": {\"hole_size_m\": " << num(hg.size_m) << ", \"depth_m\": " << num(hg.depth_m)
+    << ", \"chamfer_m\": " << num(hg.chamfer_m) << ", \"width_m\": " << num(hg.block_width_m)
+    << ", \"height_m\": " << num(hg.block_height_m) << ", \"triangles\": " << pp.block->mesh().triangles.size()
+    << "},\n"
+    << " \"radial_clearance_m\": " << num(pp.radial_clearance_m)
+    << ", \"tessellation_error_m\": " << num(std::max(pp.peg->tessellationError_m(), pp.block->tessellationError_m()))
+    << ", \"files\": [" << files << "]}\n";
+  std::printf("wrote %s and %s\n", files.c_str(), manifest.c_str());
+  return 0;
+}
+
+Eigen::Vector2d pair(const std::string& text, const std::string& option) {
+  double a, b;
+  char comma, rest;
+  std::istringstream in(text);
+  if (!(in >> a >> comma >> b) || comma != ',' || (in >> rest) || !std::isfinite(a) || !std::isfinite(b))
+    throw UsageError(option + ": expected two numbers A,B, got '" + text + "'");
+  return {a, b};
+}
+
+int runEpisodeCommand(bench::EpisodeOptions opt, const std::string& misalign, const std::string& offset, bool json) {
+  if (!misalign.empty()) {
+    opt.has_misalign = true;
+    opt.misalign_rad = pair(misalign, "--misalign-rad");
+  }
+  if (!offset.empty()) {
+    opt.has_offset = true;
+    opt.offset_m = pair(offset, "--offset-m");
+  }
+  bench::EpisodeResult r;
+  try {
+    r = bench::runEpisode(opt);
+  } catch (const scenes::SceneError& e) {
+    throw UsageError(e.what());
+  } catch (const controllers::ConfigError& e) {
+    throw UsageError(e.what());
+  } catch (const meshes::FitError& e) {
+    throw UsageError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (json) {
+    std::printf("%s\n", r.toJson().c_str());
+    return 0;
+  }
+  std::printf("episode: %s on %s, %s (%s)\n", opt.controller.c_str(), opt.scene.c_str(), r.outcome.c_str(),
+              r.reason.c_str());
+  std::printf("  depth %.4f mm (max %.4f, target %.4f), radial clearance %.2f um\n", r.depth_m * 1e3,
+              r.max_depth_m * 1e3, r.target_depth_m * 1e3, r.radial_clearance_m * 1e6);
+  std::printf("  peak |F| %.2f N, |T| %.3f N m, max penetration %.3f um\n", r.peak_force_N, r.peak_torque_Nm,
+              r.max_penetration_m * 1e6);
+  std::printf("  %.3f s simulated in %.3f s (rtf %.1f); update latency p50 %.1f us, p99 %.1f us, max %.1f us, over 1 ms: %ld\n",
+              r.sim_time_s, r.wall_time_s, r.rtf, r.latency_p50_us, r.latency_p99_us, r.latency_max_us,
+              r.over_budget);
+  return 0;
+}
+
+int listControllers() {
+  const auto& reg = controllers::ControllerRegistry::instance();
+  for (const auto& name : reg.names()) {
+    const auto* info = reg.find(name);
+    std::printf("%s\n    %s\n", name.c_str(), info->description.c_str());
+    for (const auto& p : info->params)
+      std::printf("    - %s (default %s): %s\n", p.name.c_str(), p.default_value.c_str(), p.description.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+namespace fitbench::cli {
+
+int main(int argc, char** argv) {
+  CLI::App app{"fitbench: a benchmark of force controllers for contact-rich robotic assembly"};
+  app.require_subcommand(1);
+
+  auto* demo = app.add_subcommand("demo", "Run a short free-space episode of the arm with a controller and print "
+                                          "drift, real-time factor and update latency");
+  std::string controller = "joint_pd";
+  double duration = 2.0;
+  int substeps = 2;
+  std::string urdf = defaultUrdf();
+  bool no_friction = false;
+  demo->add_option("--controller", controller, "registered controller name (see `fitbench controllers`)")
+      ->capture_default_str();
+  demo->add_option("--duration", duration, "simulated seconds")->check(CLI::PositiveNumber)->capture_default_str();
+  demo->add_option("--substeps", substeps, "physics substeps per 1 ms control cycle")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  demo->add_option("--urdf", urdf, "robot description")->check(CLI::ExistingFile)->capture_default_str();
+  demo->add_flag("--no-friction", no_friction, "turn joint friction off");
+  std::vector<std::string> demo_params;
+  demo->add_option("--param", demo_params, "controller parameter KEY=VALUE[,VALUE...] (repeatable)");
+
+  auto* ctrls = app.add_subcommand("controllers", "List the registered controllers and their parameters");
+  auto* version = app.add_subcommand("version", "Print the version, the code version results are stored under, "
+                                                "and the data directory in use");
+
+  auto* fit = app.add_subcommand("fit", "Limit deviations and clearance of an ISO 286 fit, e.g. `fitbench fit H7/h6 20`");
+  std::string designation;
+  double nominal_mm = 0.0;
+  bool fit_json = false;
+  fit->add_option("DESIGNATION", designation, "hole/shaft tolerance classes, e.g. H7/h6, H7/p6, G7/h6")->required();
+  fit->add_option("NOMINAL_MM", nominal_mm, "nominal size in mm (1 to 500)")->required();
+  fit->add_flag("--json", fit_json, "print exactly one JSON object");
+
+  auto* mesh = app.add_subcommand("mesh", "Write a graded peg and block as meshes (metres) with a JSON manifest");
+  std::string mesh_out;
+  meshes::PartPairSpec mesh_spec;
+  std::string mesh_shape = "round", mesh_realization = "mid";
+  std::vector<std::string> mesh_formats = {"stl", "obj", "glb"};
+  mesh->add_option("--out", mesh_out, "output directory")->required();
+  mesh->add_option("--fit", mesh_spec.fit, "ISO 286 fit")->capture_default_str();
+  mesh->add_option("--diameter", mesh_spec.nominal_mm, "nominal size in mm (diameter or side)")->capture_default_str();
+  mesh->add_option("--shape", mesh_shape, "round or square")->capture_default_str();
+  mesh->add_option("--realization", mesh_realization, "max_material, mid, min_material or sampled")
+      ->capture_default_str();
+  mesh->add_option("--seed", mesh_spec.seed, "seed for --realization sampled")->capture_default_str();
+  mesh->add_option("--format", mesh_formats, "stl, obj, glb (repeatable)")->delimiter(',');
+  std::string mesh_thread, mesh_connector;
+  mesh->add_option("--thread", mesh_thread, "write an ISO metric screw and nut instead (M4, M5, M6, M8, M10, M12; 6g/6H)");
+  mesh->add_option("--connector", mesh_connector, "write a keyed connector pair instead (usb_a, rj45)");
+
+  auto* episode = app.add_subcommand("episode", "Run one episode of a scene with a controller and print its result");
+  bench::EpisodeOptions ep;
+  std::string ep_misalign, ep_offset, ep_realization_unused;
+  std::vector<std::string> ep_params;
+  bool ep_json = false;
+  episode->add_option("--scene", ep.scene, "scene name (scenes/NAME.yaml) or path")->capture_default_str();
+  episode->add_option("--fit", ep.fit, "ISO 286 fit (default: the scene's)");
+  episode->add_option("--diameter", ep.diameter_mm, "nominal size in mm (default: the scene's)");
+  episode->add_option("--controller", ep.controller, "registered controller (see `fitbench controllers`)")
+      ->capture_default_str();
+  episode->add_option("--param", ep_params, "controller parameter KEY=VALUE[,VALUE...] (repeatable)");
+  episode->add_option("--seed", ep.seed, "seed of the part realization and sensor noise")->capture_default_str();
+  episode->add_option("--misalign-rad", ep_misalign, "initial tilt WX,WY about world x, y [rad]");
+  episode->add_option("--offset-m", ep_offset, "initial lateral tip offset DX,DY [m]");
+  episode->add_option("--time-limit", ep.time_limit_s, "simulated seconds")->capture_default_str();
+  episode->add_option("--trace", ep.trace_csv, "write a per-cycle trace to this CSV file");
+  episode->add_option("--settle-s", ep.settle_s, "seating phase before the controller starts [s] (0: none)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  episode->add_option("--budget-us", ep.budget_us, "controller-update budget for the over-budget count")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  episode->add_flag("--json", ep_json, "print exactly one JSON object");
+  std::vector<std::string> ep_set;
+  episode->add_option("--set", ep_set, "override a scene key DOTTED.KEY=VALUE (YAML value; repeatable), "
+                                       "e.g. compliance.joint.stiffness_scale=0.5 or compliance=rigid");
+
+  auto* run = app.add_subcommand("run", "Run a suite (default: the paper's experiments, bench/suites/paper.yaml), "
+                                        "store every result and print the leaderboard");
+  cli::RunCommand rc;
+  run->add_option("SUITE", rc.suite, "suite name (bench/suites/NAME.yaml) or path");
+  run->add_option("--db", rc.db, "results database")->capture_default_str();
+  run->add_option("--jobs,-j", rc.jobs, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  run->add_flag("--force", rc.force, "re-run episodes already stored");
+  run->add_flag("--quiet", rc.quiet, "no progress lines");
+  run->add_option("--baseline", rc.baseline, "compare with this baseline; exit 3 on a regression")
+      ->check(CLI::ExistingFile);
+  run->add_option("--write-baseline", rc.write_baseline, "write this run's aggregates as a baseline file");
+  run->add_option("--budget-us", rc.budget_us, "controller-update budget for the over-budget count (default 1000)")
+      ->check(CLI::PositiveNumber);
+
+  std::string db = "results/fitbench.db", suite_filter, format = "csv", report_out;
+  bool all_versions = false;
+  auto* board = app.add_subcommand("leaderboard", "Print the Markdown leaderboard per scene and fit");
+  board->add_option("--db", db, "results database")->capture_default_str();
+  board->add_option("--suite", suite_filter, "only this suite's episodes");
+  auto* lat = app.add_subcommand("latency", "Print the controller-update latency report per controller");
+  lat->add_option("--db", db, "results database")->capture_default_str();
+  lat->add_option("--suite", suite_filter, "only this suite's episodes");
+  auto* exp = app.add_subcommand("export", "Print stored results as CSV or JSON");
+  exp->add_option("--db", db, "results database")->capture_default_str();
+  exp->add_option("--suite", suite_filter, "only this suite's episodes");
+  exp->add_option("--format", format, "csv or json")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
+  exp->add_flag("--all-versions", all_versions, "every stored row, not only the latest per configuration");
+  auto* rep = app.add_subcommand("report", "Write a Markdown and HTML report with the paper's plots");
+  rep->add_option("--db", db, "results database")->capture_default_str();
+  rep->add_option("--suite", suite_filter, "only this suite's episodes");
+  rep->add_option("--out", report_out, "output directory")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*demo) return runDemo(controller, parseParams(demo_params), duration, substeps, urdf, !no_friction);
+    if (*ctrls) return listControllers();
+    if (*version) {
+      std::printf("fitbench %s\ncode_version %s\ndata %s\n", FITBENCH_PROJECT_VERSION, bench::codeVersion(),
+                  scenes::dataDirectory().c_str());
+      return 0;
+    }
+    if (*run) {
+      try {
+        return cli::run(rc);
+      } catch (const bench::SuiteError& e) {
+        throw UsageError(e.what());
+      }
+    }
+    if (*board) return cli::leaderboard(db, suite_filter);
+    if (*lat) return cli::latency(db, suite_filter);
+    if (*exp) return cli::exportResults(db, suite_filter, format, all_versions);
+    if (*rep) return cli::report(db, suite_filter, report_out);
+    if (*fit) return printFit(designation, nominal_mm, fit_json);
+    if (*episode) {
+      ep.params = parseParams(ep_params);
+      for (const auto& item : ep_set) {
+        try {
+          ep.set.push_back(scenes::parseSceneOverride(item));
+        } catch (const scenes::SceneError& e) {
+          throw UsageError(e.what());
+        }
+      }
+      return runEpisodeCommand(ep, ep_misalign, ep_offset, ep_json);
+    }
+    if (*mesh) {
+      try {
+        mesh_spec.shape = meshes::parsePairShape(mesh_shape);
+        mesh_spec.realization = meshes::parseRealization(mesh_realization);
+      } catch (const meshes::FitError& e) {
+        throw UsageError(e.what());
+      }
+      return writeMeshes(mesh_out, mesh_spec, mesh_formats, mesh_thread, mesh_connector);
+    }
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "fitbench: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fitbench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace fitbench::cli

@@ -1,0 +1,34 @@
+// An example controller from outside fitbench: a task-space law on fitbench's
+// layer (fitbench/controllers/task_space.h). It is the impedance of the zoo with
+// a soft start: the feed along the insertion axis ramps up over `ramp_s`,
+//   F = K (x_d − x) − D ẋ + min(t / ramp_s, 1) F_feed.
+#pragma once
+
+#include <fitbench/controllers/task_space.h>
+
+namespace my {
+
+struct RampedFeedConfig {
+  fitbench::controllers::Vector6 stiffness = (fitbench::controllers::Vector6() << 150, 150, 0, 10, 10, 10).finished();
+  fitbench::controllers::Vector6 damping = (fitbench::controllers::Vector6() << 25, 25, 25, 6, 6, 6).finished();
+  fitbench::controllers::Vector6 feed = (fitbench::controllers::Vector6() << 0, 0, -20, 0, 0, 0).finished();
+  double ramp_s = 0.5;
+};
+
+class RampedFeedLaw final : public fitbench::controllers::TaskSpaceLaw {
+ public:
+  explicit RampedFeedLaw(const RampedFeedConfig& c) : cfg_(c) {}
+  void reset(const fitbench::controllers::TaskState&) override {}
+  const fitbench::controllers::Vector6& step(const fitbench::controllers::TaskState& s) noexcept override;
+  const fitbench::controllers::Vector6& sourceWrench() const override { return feed_now_; }
+
+ private:
+  RampedFeedConfig cfg_;
+  fitbench::controllers::Vector6 F_ = fitbench::controllers::Vector6::Zero();
+  fitbench::controllers::Vector6 feed_now_ = fitbench::controllers::Vector6::Zero();
+};
+
+// Adds "ramped_feed" to fitbench's controller registry.
+void registerControllers();
+
+}  // namespace my

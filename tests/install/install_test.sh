@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The installed package, as a user meets it: `cmake --install` into a prefix that
+# is then moved (the package must be relocatable and must not need the source
+# tree), the installed fitbench on its own data, and examples/my_controller built
+# against it: the controller library with the controllers component alone (no
+# Bullet), its check on the robot model, and my_fitbench running my_suite.yaml
+# with the controller ranked next to the zoo.
+#   tests/install/install_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd)
+src=$(cd "$2" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+unset FITBENCH_DATA_DIR
+
+fail() { echo "install_test: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$work/staged" >/dev/null
+mv "$work/staged" "$work/prefix"
+prefix=$work/prefix
+
+# The installed executable finds the data under its own prefix.
+"$prefix/bin/fitbench" version | grep -qx "data $prefix/share/fitbench" ||
+  fail "installed fitbench does not use $prefix/share/fitbench: $("$prefix/bin/fitbench" version | tail -1)"
+"$prefix/bin/fitbench" run smoke --db "$work/smoke.db" --quiet >/dev/null || fail "installed fitbench run smoke failed"
+
+# The controller alone: the controllers component must not need Bullet.
+cmake -S "$src/examples/my_controller" -B "$work/lib_only" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+  -DMY_WITH_BENCH=OFF >/dev/null || fail "configure (controllers component) failed"
+cmake --build "$work/lib_only" >/dev/null || fail "build (controllers component) failed"
+if grep -qiE "Bullet_DIR|float64|include/bullet" "$work/lib_only/build.ninja" "$work/lib_only/CMakeCache.txt"; then
+  fail "the controllers component pulled in Bullet"
+fi
+"$work/lib_only/my_controller_check" "$prefix/share/fitbench/scenes/robots/panda_ft.urdf" >/dev/null ||
+  fail "my_controller_check failed"
+
+# The full example: my_fitbench is fitbench's CLI with the controller registered.
+cmake -S "$src/examples/my_controller" -B "$work/full" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null ||
+  fail "configure (bench component) failed"
+cmake --build "$work/full" >/dev/null || fail "build (bench component) failed"
+my=$work/full/my_fitbench
+"$my" version | grep -qx "data $prefix/share/fitbench" || fail "my_fitbench does not use the package's data"
+"$my" controllers | grep -qx "ramped_feed" || fail "my_fitbench does not list ramped_feed"
+"$my" controllers | grep -qx "dwdob" || fail "my_fitbench does not list the zoo"
+(cd "$work" && "$my" run "$src/examples/my_controller/my_suite.yaml" --db "$work/my.db" --quiet >/dev/null) ||
+  fail "my_fitbench run my_suite.yaml failed"
+rows=$("$my" export --db "$work/my.db" --suite my_suite --format csv | tail -n +2 | cut -d, -f9 | sort | uniq -c)
+for c in ramped_feed impedance pd_l; do
+  echo "$rows" | grep -qE "^ *2 $c$" || fail "expected 2 episodes of $c in my_suite, got: $rows"
+done
+"$my" leaderboard --db "$work/my.db" --suite my_suite | grep -q "| ramped_feed |" || fail "ramped_feed not on the leaderboard"
+echo "install_test: passed (prefix moved after install; example built and ranked)"
