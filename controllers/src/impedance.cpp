@@ -19,7 +19,7 @@ ImpedanceConfig impedanceConfigFrom(const Params& p, ImpedanceConfig c) {
 std::vector<ParamInfo> impedanceParamInfos(const ImpedanceConfig& c) {
   return {{"stiffness", axisText(c.stiffness), "K per task axis [N/m, N m/rad] (libfranka example; z: 0, the feed axis)"},
           {"damping", axisText(c.damping), "D per task axis [N s/m, N m s/rad] (libfranka example: 2 sqrt(K))"},
-          {"feed", axisText(c.feed), "constant feed wrench on the robot's command [N, N m]"}};
+          {"feed", axisText(c.feed), "constant feed wrench [N, N m] (-20 N along z: the paper controllers' feed)"}};
 }
 
 ImpedanceLaw::ImpedanceLaw(const ImpedanceConfig& c) : cfg_(c) {

@@ -2,6 +2,7 @@
 // and key; and an episode's result is well formed.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -17,6 +18,29 @@ std::string writeScene(const std::string& name, const std::string& text) {
   const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();
+}
+
+// Where the data is looked for: the environment first, then the package's hint
+// (only if it holds data), and in the build tree the source tree.
+TEST(DataDirectory, EnvironmentThenHintThenSourceTree) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / "fitbench_data_dir_test";
+  fs::create_directories(d / "scenes");
+  fs::create_directories(d / "bench" / "suites");
+  const fs::path empty = fs::temp_directory_path() / "fitbench_data_dir_test_empty";
+  fs::create_directories(empty);
+  ::unsetenv("FITBENCH_DATA_DIR");
+  EXPECT_EQ(dataDirectory(), FITBENCH_DATA_DIR);
+  setDataDirectoryHint(empty.string());  // holds no data: not used
+  EXPECT_EQ(dataDirectory(), FITBENCH_DATA_DIR);
+  setDataDirectoryHint(d.string());
+  EXPECT_EQ(dataDirectory(), d.string());
+  EXPECT_EQ(sceneDirectory(), d.string() + "/scenes");
+  ::setenv("FITBENCH_DATA_DIR", empty.string().c_str(), 1);
+  EXPECT_EQ(dataDirectory(), empty.string());
+  ::unsetenv("FITBENCH_DATA_DIR");
+  setDataDirectoryHint("");
+  EXPECT_EQ(dataDirectory(), FITBENCH_DATA_DIR);
 }
 
 TEST(SceneFile, ShippedSceneLoadsWithItsDefaults) {
