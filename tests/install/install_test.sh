@@ -14,14 +14,17 @@ trap 'rm -rf "$work"' EXIT
 unset FITBENCH_DATA_DIR
 
 fail() { echo "install_test: $*" >&2; exit 1; }
+# Outputs are captured before they are searched: `grep -q` closing a pipe early
+# would kill the writer with SIGPIPE and fail the pipeline under pipefail.
+has_line() { grep -qx -- "$2" <<<"$1"; }
 
 cmake --install "$build" --prefix "$work/staged" >/dev/null
 mv "$work/staged" "$work/prefix"
 prefix=$work/prefix
 
 # The installed executable finds the data under its own prefix.
-"$prefix/bin/fitbench" version | grep -qx "data $prefix/share/fitbench" ||
-  fail "installed fitbench does not use $prefix/share/fitbench: $("$prefix/bin/fitbench" version | tail -1)"
+out=$("$prefix/bin/fitbench" version)
+has_line "$out" "data $prefix/share/fitbench" || fail "installed fitbench does not use $prefix/share/fitbench: $out"
 "$prefix/bin/fitbench" run smoke --db "$work/smoke.db" --quiet >/dev/null || fail "installed fitbench run smoke failed"
 
 # The controller alone: the controllers component must not need Bullet.
@@ -39,14 +42,17 @@ cmake -S "$src/examples/my_controller" -B "$work/full" -G Ninja -DCMAKE_PREFIX_P
   fail "configure (bench component) failed"
 cmake --build "$work/full" >/dev/null || fail "build (bench component) failed"
 my=$work/full/my_fitbench
-"$my" version | grep -qx "data $prefix/share/fitbench" || fail "my_fitbench does not use the package's data"
-"$my" controllers | grep -qx "ramped_feed" || fail "my_fitbench does not list ramped_feed"
-"$my" controllers | grep -qx "dwdob" || fail "my_fitbench does not list the zoo"
+out=$("$my" version)
+has_line "$out" "data $prefix/share/fitbench" || fail "my_fitbench does not use the package's data: $out"
+out=$("$my" controllers)
+has_line "$out" "ramped_feed" || fail "my_fitbench does not list ramped_feed"
+has_line "$out" "dwdob" || fail "my_fitbench does not list the zoo"
 (cd "$work" && "$my" run "$src/examples/my_controller/my_suite.yaml" --db "$work/my.db" --quiet >/dev/null) ||
   fail "my_fitbench run my_suite.yaml failed"
 rows=$("$my" export --db "$work/my.db" --suite my_suite --format csv | tail -n +2 | cut -d, -f9 | sort | uniq -c)
 for c in ramped_feed impedance pd_l; do
-  echo "$rows" | grep -qE "^ *2 $c$" || fail "expected 2 episodes of $c in my_suite, got: $rows"
+  grep -qE "^ *2 $c$" <<<"$rows" || fail "expected 2 episodes of $c in my_suite, got: $rows"
 done
-"$my" leaderboard --db "$work/my.db" --suite my_suite | grep -q "| ramped_feed |" || fail "ramped_feed not on the leaderboard"
+out=$("$my" leaderboard --db "$work/my.db" --suite my_suite)
+grep -q "^| ramped_feed |" <<<"$out" || fail "ramped_feed not on the leaderboard"
 echo "install_test: passed (prefix moved after install; example built and ranked)"
