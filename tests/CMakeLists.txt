@@ -57,3 +57,5 @@ fitbench_test(compliance_test scenes/compliance_test.cpp)
 # The installed package and the user-controller example built against it.
 add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                                    ${PROJECT_SOURCE_DIR})
+fitbench_test(merge_test bench/merge_test.cpp)
+target_link_libraries(merge_test PRIVATE fitbench::bench SQLite::SQLite3)

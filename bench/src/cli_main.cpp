@@ -369,6 +369,16 @@ int main(int argc, char** argv) {
   run->add_option("--write-baseline", rc.write_baseline, "write this run's aggregates as a baseline file");
   run->add_option("--budget-us", rc.budget_us, "controller-update budget for the over-budget count (default 1000)")
       ->check(CLI::PositiveNumber);
+  std::string shard;
+  run->add_option("--shard", shard, "run shard K of N (K/N, 1 <= K <= N): a deterministic part of the suite, "
+                                    "partitioned by episode configuration");
+
+  auto* mrg = app.add_subcommand("merge", "Merge results databases (e.g. shards) into OUT: the union, idempotent; "
+                                          "refuses rows with the same key and different results");
+  std::string merge_out;
+  std::vector<std::string> merge_in;
+  mrg->add_option("OUT", merge_out, "output database (created if missing)")->required();
+  mrg->add_option("IN", merge_in, "input databases")->required()->check(CLI::ExistingFile);
 
   std::string db = "results/fitbench.db", suite_filter, format = "csv", report_out;
   bool all_versions = false;
@@ -401,7 +411,25 @@ int main(int argc, char** argv) {
                   scenes::dataDirectory().c_str());
       return 0;
     }
+    if (*mrg) {
+      try {
+        return cli::merge(merge_out, merge_in);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
+    }
     if (*run) {
+      if (!shard.empty()) {
+        const auto slash = shard.find('/');
+        char* end1 = nullptr;
+        char* end2 = nullptr;
+        const long k = slash == std::string::npos ? 0 : std::strtol(shard.c_str(), &end1, 10);
+        const long n = slash == std::string::npos ? 0 : std::strtol(shard.c_str() + slash + 1, &end2, 10);
+        if (slash == std::string::npos || end1 != shard.c_str() + slash || *end2 != '\0' || n < 1 || k < 1 || k > n)
+          throw UsageError("--shard '" + shard + "': expected K/N with 1 <= K <= N");
+        rc.shard_k = static_cast<int>(k);
+        rc.shard_n = static_cast<int>(n);
+      }
       try {
         return cli::run(rc);
       } catch (const bench::SuiteError& e) {

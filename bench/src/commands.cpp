@@ -51,6 +51,12 @@ int run(const RunCommand& c) {
   const std::string path = c.suite.empty() ? defaultSuitePath() : suitePath(c.suite);
   // Everything is validated before the database is even opened.
   Suite suite = loadSuite(path);
+  if (c.shard_n != 1 || c.shard_k != 1) {
+    const std::size_t all = suite.episodes.size();
+    suite = shardOf(suite, c.shard_k, c.shard_n);
+    std::fprintf(stderr, "fitbench run: shard %d/%d: %zu of %zu episodes\n", c.shard_k, c.shard_n,
+                 suite.episodes.size(), all);
+  }
   if (c.budget_us > 0)
     for (auto& e : suite.episodes) {
       EpisodeOptions o = e.options;
@@ -94,6 +100,25 @@ int run(const RunCommand& c) {
     if (cmp.regressed && rc == 0) rc = 3;
   }
   return rc;
+}
+
+int merge(const std::string& out, const std::vector<std::string>& inputs) {
+  if (inputs.empty()) throw std::invalid_argument("merge: no input database");
+  for (const auto& in : inputs)
+    if (!fs::exists(in)) throw std::invalid_argument("merge: " + in + ": no such results database");
+  ResultsDb db(out);
+  const long before = db.count();
+  const auto r = db.merge(inputs);
+  for (const auto& d : r.dropped_columns) std::fprintf(stderr, "fitbench merge: dropped column %s\n", d.c_str());
+  if (!r.conflicts.empty()) {
+    std::fprintf(stderr, "fitbench merge: %zu conflicting values (same key, different results); nothing written:\n",
+                 r.conflicts.size());
+    for (std::size_t i = 0; i < r.conflicts.size() && i < 20; ++i) std::fprintf(stderr, "  %s\n", r.conflicts[i].c_str());
+    return 1;
+  }
+  std::fprintf(stderr, "fitbench merge: %ld rows added, %ld already present (identical); %s holds %ld (was %ld)\n",
+               r.added, r.identical, out.c_str(), db.count(), before);
+  return 0;
 }
 
 int leaderboard(const std::string& db, const std::string& suite) {

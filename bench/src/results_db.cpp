@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <set>
@@ -180,6 +182,160 @@ std::vector<StoredEpisode> ResultsDb::rows(const std::string& suite) const {
     out.push_back(std::move(r));
   }
   return out;
+}
+
+namespace {
+
+// A column value as SQLite holds it, type preserved.
+struct Value {
+  int type = SQLITE_NULL;
+  sqlite3_int64 i = 0;
+  double d = 0;
+  std::string t;
+  bool operator==(const Value& o) const {
+    if (type != o.type) return false;
+    switch (type) {
+      case SQLITE_INTEGER: return i == o.i;
+      case SQLITE_FLOAT: return d == o.d || (d != d && o.d != o.d);
+      case SQLITE_NULL: return true;
+      default: return t == o.t;
+    }
+  }
+  std::string text() const {
+    char b[40];
+    switch (type) {
+      case SQLITE_NULL: return "NULL";
+      case SQLITE_INTEGER: return std::to_string(i);
+      case SQLITE_FLOAT: std::snprintf(b, sizeof b, "%.17g", d); return b;
+      default: return "'" + t + "'";
+    }
+  }
+};
+
+Value readValue(sqlite3_stmt* s, int col) {
+  Value v;
+  v.type = sqlite3_column_type(s, col);
+  if (v.type == SQLITE_INTEGER) v.i = sqlite3_column_int64(s, col);
+  if (v.type == SQLITE_FLOAT) v.d = sqlite3_column_double(s, col);
+  if (v.type == SQLITE_TEXT || v.type == SQLITE_BLOB) {
+    const auto* p = sqlite3_column_text(s, col);
+    v.t = p ? reinterpret_cast<const char*>(p) : "";
+  }
+  return v;
+}
+
+void bindValue(sqlite3_stmt* s, int i, const Value& v) {
+  switch (v.type) {
+    case SQLITE_INTEGER: sqlite3_bind_int64(s, i, v.i); break;
+    case SQLITE_FLOAT: sqlite3_bind_double(s, i, v.d); break;
+    case SQLITE_NULL: sqlite3_bind_null(s, i); break;
+    default: sqlite3_bind_text(s, i, v.t.c_str(), -1, SQLITE_TRANSIENT);
+  }
+}
+
+std::vector<std::string> columnsOf(sqlite3* db) {
+  std::vector<std::string> cols;
+  Statement info(db, "PRAGMA table_info(episodes)");
+  while (sqlite3_step(info.s) == SQLITE_ROW) cols.push_back(info.col(1));
+  return cols;
+}
+
+// Bookkeeping and timings: not results. Two runs of one configuration on two
+// machines differ here and are still the same result.
+bool isResultColumn(const std::string& c) {
+  static const std::set<std::string> not_results = {
+      "key", "code_version", "suite", "group_name", "label", "config_json", "trace_path", "started_at",
+      "finished_at", "wall_time_s", "rtf", "latency_p50_us", "latency_p99_us", "latency_p999_us", "latency_max_us",
+      "over_budget"};
+  return !not_results.count(c);
+}
+
+}  // namespace
+
+ResultsDb::MergeReport ResultsDb::merge(const std::vector<std::string>& inputs) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  MergeReport report;
+  const std::vector<std::string> out_cols = columnsOf(db_);
+  const std::set<std::string> out_set(out_cols.begin(), out_cols.end());
+  exec("BEGIN IMMEDIATE");
+  try {
+    for (const std::string& in_path : inputs) {
+      std::error_code ec;
+      if (!std::filesystem::exists(in_path)) throw std::runtime_error(in_path + ": no such results database");
+      if (std::filesystem::equivalent(in_path, path_, ec)) throw std::runtime_error(in_path + ": is the output database");
+      sqlite3* in = nullptr;
+      if (sqlite3_open_v2(in_path.c_str(), &in, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+        sqlite3_close(in);
+        throw std::runtime_error(in_path + ": cannot open results database");
+      }
+      std::unique_ptr<sqlite3, int (*)(sqlite3*)> guard(in, sqlite3_close);
+      std::vector<std::string> in_cols;
+      try {
+        in_cols = columnsOf(in);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(in_path + ": not a fitbench results database (" + e.what() + ")");
+      }
+      if (std::find(in_cols.begin(), in_cols.end(), "key") == in_cols.end())
+        throw std::runtime_error(in_path + ": not a fitbench results database (no episodes table with a key)");
+      std::vector<std::string> common;
+      for (const auto& c : in_cols) {
+        if (out_set.count(c))
+          common.push_back(c);
+        else
+          report.dropped_columns.push_back(in_path + ": " + c);
+      }
+      std::string select = "SELECT ", insert = "INSERT INTO episodes (", marks, lookup = "SELECT ";
+      std::vector<int> result_idx;
+      for (std::size_t k = 0; k < common.size(); ++k) {
+        select += (k ? ", " : "") + common[k];
+        insert += (k ? ", " : "") + common[k];
+        marks += k ? ", ?" : "?";
+        if (isResultColumn(common[k])) {
+          lookup += std::string(result_idx.empty() ? "" : ", ") + common[k];
+          result_idx.push_back(static_cast<int>(k));
+        }
+      }
+      insert += ") VALUES (" + marks + ")";
+      lookup += " FROM episodes WHERE key = ?";
+      const int key_idx = static_cast<int>(std::find(common.begin(), common.end(), "key") - common.begin());
+      Statement rows(in, select + " FROM episodes ORDER BY key");
+      Statement find(db_, lookup), add(db_, insert);
+      while (sqlite3_step(rows.s) == SQLITE_ROW) {
+        std::vector<Value> v(common.size());
+        for (std::size_t k = 0; k < common.size(); ++k) v[k] = readValue(rows.s, static_cast<int>(k));
+        sqlite3_reset(find.s);
+        bindValue(find.s, 1, v[key_idx]);
+        if (sqlite3_step(find.s) == SQLITE_ROW) {
+          bool same = true;
+          for (std::size_t r = 0; r < result_idx.size(); ++r) {
+            const Value here = readValue(find.s, static_cast<int>(r)), there = v[result_idx[r]];
+            // An empty value (a column an older schema lacked) is not a difference.
+            if (!(here == there) && there.type != SQLITE_NULL && here.type != SQLITE_NULL) {
+              same = false;
+              report.conflicts.push_back(in_path + ": key " + v[key_idx].t + ": " + common[result_idx[r]] + ": " +
+                                         here.text() + " -> " + there.text());
+            }
+          }
+          if (same) ++report.identical;
+          continue;
+        }
+        sqlite3_reset(add.s);
+        for (std::size_t k = 0; k < common.size(); ++k) bindValue(add.s, static_cast<int>(k) + 1, v[k]);
+        if (sqlite3_step(add.s) != SQLITE_DONE) throw std::runtime_error(path_ + ": sqlite: " + sqlite3_errmsg(db_));
+        ++report.added;
+      }
+    }
+    if (!report.conflicts.empty()) {
+      exec("ROLLBACK");
+      report.added = 0;
+      return report;
+    }
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  return report;
 }
 
 std::vector<StoredEpisode> latestPerConfiguration(const std::vector<StoredEpisode>& rows) {

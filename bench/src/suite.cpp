@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -238,6 +239,23 @@ std::string suitePath(const std::string& name_or_path) {
 }
 
 std::string defaultSuitePath() { return suitePath("paper"); }
+
+Suite shardOf(const Suite& suite, int k, int n) {
+  if (n < 1 || k < 1 || k > n)
+    throw SuiteError("--shard " + std::to_string(k) + "/" + std::to_string(n) + ": expected K/N with 1 <= K <= N");
+  Suite out = suite;
+  out.episodes.clear();
+  out.trace.clear();
+  for (std::size_t i = 0; i < suite.episodes.size(); ++i) {
+    std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64
+    for (unsigned char c : suite.episodes[i].json) h = (h ^ c) * 1099511628211ull;
+    if (static_cast<int>(h % static_cast<std::uint64_t>(n)) == k - 1) {
+      out.episodes.push_back(suite.episodes[i]);
+      out.trace.push_back(suite.trace[i]);
+    }
+  }
+  return out;
+}
 
 Suite loadSuite(const std::string& path) {
   Ctx c{path};

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace fitbench::cli {
 
@@ -16,9 +17,12 @@ struct RunCommand {
   std::string baseline, write_baseline;
   long max_episodes = -1;
   double budget_us = 0;    // > 0: overrides every episode's update budget  // stop after this many new episodes (tests of interruption)
+  int shard_k = 1, shard_n = 1;  // run shard K of N (suite.h, shardOf)
 };
 int run(const RunCommand& c);
 int leaderboard(const std::string& db, const std::string& suite);
+// Merges results databases into `out` (ResultsDb::merge); exit 1 on a conflict.
+int merge(const std::string& out, const std::vector<std::string>& inputs);
 int latency(const std::string& db, const std::string& suite);
 int exportResults(const std::string& db, const std::string& suite, const std::string& format, bool all_versions,
                   FILE* out = stdout);

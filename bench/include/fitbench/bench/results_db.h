@@ -45,6 +45,20 @@ class ResultsDb {
   // Inserts (or, with the same key, replaces) one row in one transaction.
   void store(const ResolvedEpisode& episode, const EpisodeResult& result, const std::string& started_at,
              const std::string& finished_at, const std::string& trace_path = "");
+  // Adds the rows of other results databases (each opened read-only; a column an
+  // older schema lacks is left empty) that this one lacks, in one transaction. A
+  // key present on both sides must carry the same results — outcome, reason and
+  // every metric but the timings (wall time, real-time factor, latencies), to the
+  // last bit — or nothing is written: the report lists the conflicts. Merging the
+  // same rows again adds nothing. Throws std::runtime_error naming a file that
+  // cannot be read or is not a results database.
+  struct MergeReport {
+    long added = 0, identical = 0;
+    std::vector<std::string> conflicts;        // "FILE: key K: column: here -> there"
+    std::vector<std::string> dropped_columns;  // columns of an input this schema does not have
+  };
+  MergeReport merge(const std::vector<std::string>& inputs);
+
   // All rows (suite empty) or those of one suite, oldest first.
   std::vector<StoredEpisode> rows(const std::string& suite = "") const;
   long count() const;

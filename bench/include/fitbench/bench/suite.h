@@ -24,6 +24,12 @@ struct Suite {
 };
 
 Suite loadSuite(const std::string& path);
+
+// Shard k of n (1 <= k <= n): the episodes whose configuration hash (FNV-1a of
+// the canonical configuration JSON, without the code version) is k − 1 modulo n,
+// in suite order. The n shards partition the suite; the partition is the same
+// on every machine, for every --jobs, and for every build of one suite file.
+Suite shardOf(const Suite& suite, int k, int n);
 // bench/suites/NAME.yaml for a bare name, else the path itself.
 std::string suitePath(const std::string& name_or_path);
 std::string defaultSuitePath();
