@@ -127,30 +127,64 @@ def exp2_figures(rows, out, figures):
              "Experiment 2 (paper fig. 7 kind), %s: orientation and depth of the %d trials." % (c, len(mine)))
 
 
-def clearance_figure(rows, out, figures):
-    by = defaultdict(lambda: defaultdict(lambda: [0, 0]))
-    for r in rows:
-        if "/" not in r["fit"]:  # ISO 286 fits only: connectors and threads have nominal geometry
+def clearance_figure(rows, out, figures, bins=8):
+    """Success against the realized diametral clearance (as `fitbench leaderboard
+    --by clearance`): per size, equal-width bins from the smallest to the largest
+    clearance; per controller the rate and its 95 % Wilson interval as a band."""
+    iso = [r for r in rows if "/" in r["fit"]]  # ISO 286 fits only: connectors and threads are nominal
+    for d in sorted({float(r["diameter_mm"]) for r in iso}):
+        mine = [r for r in iso if float(r["diameter_mm"]) == d]
+        cs = [2e6 * float(r["radial_clearance_m"]) for r in mine]
+        lo, hi = min(cs), max(cs)
+        if hi - lo < 1e-9:
             continue
-        c = float(r["radial_clearance_m"]) * 1e6
-        k = by[name(r)][round(c, 3)]
-        k[0] += r["success"] == "1"
-        k[1] += 1
-    if len({c for d in by.values() for c in d}) < 2:
-        return
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    for ctrl in controllers_in(rows):
-        pts = sorted(by[ctrl].items())
-        xs = [p[0] for p in pts]
-        ys = [p[1][0] / p[1][1] for p in pts]
-        lo = [max(0.0, y - wilson(*p[1])[0]) for y, p in zip(ys, pts)]
-        hi = [max(0.0, wilson(*p[1])[1] - y) for y, p in zip(ys, pts)]
-        ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, label=ctrl)
-    ax.set_xlabel("realized radial clearance [µm] (negative: interference)")
-    ax.set_ylabel("success rate (95% Wilson CI)")
-    ax.set_ylim(-0.05, 1.05)
-    ax.legend()
-    save(fig, out, "success_vs_clearance.png", figures, "Success rate versus clearance per controller.")
+        w = (hi - lo) / bins
+        fig, ax = plt.subplots(figsize=(8, 4.5))
+        for ctrl in controllers_in(mine):
+            k, n = [0] * bins, [0] * bins
+            for r, c in zip(mine, cs):
+                if name(r) != ctrl:
+                    continue
+                b = min(bins - 1, int((c - lo) / w))
+                n[b] += 1
+                k[b] += r["success"] == "1"
+            xs = [lo + (b + 0.5) * w for b in range(bins) if n[b]]
+            ys = [k[b] / n[b] for b in range(bins) if n[b]]
+            band = [wilson(k[b], n[b]) for b in range(bins) if n[b]]
+            line, = ax.plot(xs, ys, marker="o", label=ctrl)
+            ax.fill_between(xs, [x[0] for x in band], [x[1] for x in band], color=line.get_color(), alpha=0.15)
+        ax.set_xlabel("realized diametral clearance [µm] (negative: interference)")
+        ax.set_ylabel("success rate (band: 95% Wilson interval)")
+        ax.set_ylim(-0.05, 1.05)
+        ax.set_title("%g mm: success against realized clearance, %d bins" % (d, bins))
+        ax.legend(fontsize=7, ncol=2)
+        save(fig, out, "success_vs_clearance_%gmm.png" % d, figures,
+             "Success rate against realized clearance per controller at %g mm (%d episodes)." % (d, len(mine)))
+
+
+def history_figures(path, out, figures):
+    """Each headline metric over the recorded history (nightly runs), one line per
+    suite and controller, in recording order, labelled by code version."""
+    with open(path, newline="") as f:
+        hist = list(csv.DictReader(f))
+    for metric in sorted({h["metric"] for h in hist}):
+        mine = [h for h in hist if h["metric"] == metric]
+        times = sorted({h["recorded_at"] for h in mine})
+        if not times:
+            continue
+        fig, ax = plt.subplots(figsize=(8, 4))
+        for key in sorted({(h["suite"], h["controller"]) for h in mine}):
+            pts = sorted((h["recorded_at"], float(h["value"])) for h in mine if (h["suite"], h["controller"]) == key)
+            ax.plot([times.index(t) for t, _ in pts], [v for _, v in pts], marker="o", label="%s/%s" % key)
+        versions = {}
+        for h in mine:
+            versions.setdefault(h["recorded_at"], h["code_version"])
+        ax.set_xticks(range(len(times)))
+        ax.set_xticklabels([versions[t][:12] for t in times], rotation=45, ha="right", fontsize=7)
+        ax.set_ylabel(metric)
+        ax.legend(fontsize=6, ncol=2)
+        fig.tight_layout()
+        save(fig, out, "history_%s.png" % metric, figures, "History of %s per suite and controller." % metric)
 
 
 def screw_figures(rows, out, figures):
@@ -207,8 +241,8 @@ HEAD = ["controller", "n", "success [95% CI]", "peak |F| median / worst [N]", "p
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit("usage: report.py EPISODES.csv OUT_DIR")
+    if len(sys.argv) not in (3, 4):
+        sys.exit("usage: report.py EPISODES.csv OUT_DIR [HISTORY.csv]")
     src, out = sys.argv[1], sys.argv[2]
     with open(src, newline="") as f:
         rows = list(csv.DictReader(f))
@@ -220,6 +254,8 @@ def main():
     exp2_figures(rows, out, figures)
     clearance_figure(rows, out, figures)
     screw_figures(rows, out, figures)
+    if len(sys.argv) == 4:
+        history_figures(sys.argv[3], out, figures)
     tables = board(rows)
     versions = sorted({r["code_version"] for r in rows})
     md = ["# fitbench report", "", "%d episodes from `%s`; code version %s." % (len(rows), src, ", ".join(versions)), ""]

@@ -385,6 +385,23 @@ int main(int argc, char** argv) {
   auto* board = app.add_subcommand("leaderboard", "Print the Markdown leaderboard per scene and fit");
   board->add_option("--db", db, "results database")->capture_default_str();
   board->add_option("--suite", suite_filter, "only this suite's episodes");
+  std::string board_by = "fit";
+  int board_bins = 5;
+  board->add_option("--by", board_by, "fit: per scene, fit and size; clearance: success per realized-clearance bin")
+      ->check(CLI::IsMember({"fit", "clearance"}))
+      ->capture_default_str();
+  board->add_option("--bins", board_bins, "clearance bins per scene and size (with --by clearance)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  auto* hist = app.add_subcommand("history", "The nightly history of headline figures per suite, controller and "
+                                             "code version: record, print, export");
+  bool hist_record = false;
+  std::string hist_json, hist_csv;
+  hist->add_option("--db", db, "results database")->capture_default_str();
+  hist->add_option("--suite", suite_filter, "the suite (needed by --record and --json)");
+  hist->add_flag("--record", hist_record, "append the suite's headline figures under this code version");
+  hist->add_option("--json", hist_json, "write this version's headline figures as Google Benchmark JSON");
+  hist->add_option("--csv", hist_csv, "write the history as CSV");
   auto* lat = app.add_subcommand("latency", "Print the controller-update latency report per controller");
   lat->add_option("--db", db, "results database")->capture_default_str();
   lat->add_option("--suite", suite_filter, "only this suite's episodes");
@@ -436,8 +453,16 @@ int main(int argc, char** argv) {
         throw UsageError(e.what());
       }
     }
-    if (*board) return cli::leaderboard(db, suite_filter);
+    if (*board) return board_by == "clearance" ? cli::clearanceLeaderboard(db, suite_filter, board_bins)
+                                               : cli::leaderboard(db, suite_filter);
     if (*lat) return cli::latency(db, suite_filter);
+    if (*hist) {
+      try {
+        return cli::history(db, suite_filter, hist_record, hist_json, hist_csv);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
+    }
     if (*exp) return cli::exportResults(db, suite_filter, format, all_versions);
     if (*rep) return cli::report(db, suite_filter, report_out);
     if (*fit) return printFit(designation, nominal_mm, fit_json);

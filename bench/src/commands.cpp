@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 
 #include "fitbench/bench/json.h"
@@ -129,6 +130,95 @@ int leaderboard(const std::string& db, const std::string& suite) {
   return 0;
 }
 
+namespace {
+
+// The headline figures of a suite's rows under this code version, per variant.
+std::vector<ResultsDb::HistoryRow> headline(const std::vector<StoredEpisode>& rows, const std::string& suite,
+                                            const std::string& when) {
+  std::map<std::string, std::vector<const StoredEpisode*>> by;
+  for (const auto& r : rows)
+    if (r.code_version == codeVersion()) by[r.variant()].push_back(&r);
+  std::vector<ResultsDb::HistoryRow> out;
+  for (const auto& [variant, eps] : by) {
+    long ok = 0;
+    std::vector<double> f, t, p99;
+    for (const auto* e : eps) {
+      ok += e->success;
+      f.push_back(e->metric("peak_force_N"));
+      t.push_back(e->metric("peak_torque_Nm"));
+      p99.push_back(e->metric("latency_p99_us"));
+    }
+    const double n = static_cast<double>(eps.size());
+    for (const auto& [metric, value] : std::vector<std::pair<std::string, double>>{
+             {"episodes", n},
+             {"success_rate", ok / n},
+             {"median_peak_force_N", median(f)},
+             {"median_peak_torque_Nm", median(t)},
+             {"median_latency_p99_us", median(p99)}})
+      out.push_back({when, codeVersion(), suite, variant, metric, value});
+  }
+  return out;
+}
+
+void writeHistoryCsv(const std::vector<ResultsDb::HistoryRow>& rows, const std::string& path) {
+  std::ofstream out(path);
+  out << "recorded_at,code_version,suite,controller,metric,value\n";
+  for (const auto& r : rows)
+    out << r.recorded_at << "," << csvField(r.code_version) << "," << csvField(r.suite) << "," << csvField(r.controller)
+        << "," << r.metric << "," << jsonNumber(r.value) << "\n";
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace
+
+int history(const std::string& db_path, const std::string& suite_arg, bool record, const std::string& json_out,
+            const std::string& csv_out) {
+  const std::string suite = suiteName(suite_arg);
+  if ((record || !json_out.empty()) && suite.empty())
+    throw std::invalid_argument("history: --record and --json need --suite");
+  if (!fs::exists(db_path)) throw std::runtime_error(db_path + ": no results database (run `fitbench run` first)");
+  ResultsDb db(db_path);
+  const auto figures = headline(latestPerConfiguration(db.rows(suite)), suite, utcNow());
+  if ((record || !json_out.empty()) && figures.empty())
+    throw std::runtime_error("history: no episodes of suite '" + suite + "' under code version " + codeVersion() +
+                             " in " + db_path + " (run the suite first)");
+  if (record) db.appendHistory(figures);
+  if (!json_out.empty()) {
+    std::ofstream out(json_out);
+    out << "{\n  \"context\": {\"executable\": \"fitbench\", \"code_version\": " << jsonString(codeVersion())
+        << ", \"suite\": " << jsonString(suite) << ", \"date\": " << jsonString(utcNow())
+        << ", \"note\": \"headline figures, not times: real_time carries the value in its metric's unit\"},\n"
+           "  \"benchmarks\": [";
+    for (std::size_t i = 0; i < figures.size(); ++i) {
+      const auto& r = figures[i];
+      const std::string name = suite + "/" + r.controller + "/" + r.metric;
+      out << (i ? "," : "") << "\n    {\"name\": " << jsonString(name) << ", \"run_name\": " << jsonString(name)
+          << ", \"run_type\": \"iteration\", \"repetitions\": 1, \"repetition_index\": 0, \"threads\": 1"
+          << ", \"iterations\": 1, \"real_time\": " << jsonNumber(r.value) << ", \"cpu_time\": "
+          << jsonNumber(r.value) << ", \"time_unit\": \"ns\"}";
+    }
+    out << "\n  ]\n}\n";
+    if (!out) throw std::runtime_error(json_out + ": cannot write");
+  }
+  const auto rows = db.history(suite);
+  if (!csv_out.empty()) writeHistoryCsv(rows, csv_out);
+  std::printf("## History%s (%zu rows)\n\n| recorded at | code version | suite | controller | metric | value |\n"
+              "|---|---|---|---|---|---:|\n",
+              suite.empty() ? "" : (": suite " + suite).c_str(), rows.size());
+  for (const auto& r : rows)
+    std::printf("| %s | %s | %s | %s | %s | %.6g |\n", r.recorded_at.c_str(), r.code_version.c_str(), r.suite.c_str(),
+                r.controller.c_str(), r.metric.c_str(), r.value);
+  return 0;
+}
+
+int clearanceLeaderboard(const std::string& db, const std::string& suite, int bins) {
+  const auto rows = load(db, suiteName(suite));
+  std::printf("## Leaderboard by realized clearance%s (%zu episodes, latest result per configuration)\n%s",
+              suite.empty() ? "" : (": suite " + suiteName(suite)).c_str(), rows.size(),
+              clearanceMarkdown(clearanceBoard(rows, bins)).c_str());
+  return 0;
+}
+
 int latency(const std::string& db, const std::string& suite) {
   const auto rows = load(db, suiteName(suite));
   std::printf("## Controller-update latency%s (%zu episodes)\n\n%s", suite.empty() ? "" : (": suite " + suiteName(suite)).c_str(),
@@ -193,10 +283,17 @@ int report(const std::string& db, const std::string& suite, const std::string& o
     }
     std::fclose(f);
   }
+  // The nightly history, when there is one: the report plots it over time.
+  std::string history_csv;
+  if (!ResultsDb(db).history(suiteName(suite)).empty()) {
+    history_csv = out_dir + "/history.csv";
+    writeHistoryCsv(ResultsDb(db).history(suiteName(suite)), history_csv);
+  }
   const std::string script = scenes::dataDirectory() + "/tools/report.py";
   const char* py = std::getenv("FITBENCH_PYTHON");
   const std::string python = py ? py : (fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
-  const std::string cmd = python + " '" + script + "' '" + csv + "' '" + out_dir + "'";
+  const std::string cmd = python + " '" + script + "' '" + csv + "' '" + out_dir + "'" +
+                          (history_csv.empty() ? "" : " '" + history_csv + "'");
   const int rc = std::system(cmd.c_str());
   if (rc != 0) throw std::runtime_error("report: `" + cmd + "` failed (is python3-matplotlib installed? tools/setup.sh installs it)");
   std::printf("report: %s/report.md and %s/report.html\n", out_dir.c_str(), out_dir.c_str());

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 
 #include "fitbench/bench/json.h"
@@ -102,6 +103,78 @@ std::string leaderboardMarkdown(const std::vector<BoardRow>& rows) {
   }
   if (rows.empty()) o << "(no episodes stored)\n";
   return o.str();
+}
+
+std::vector<ClearanceRow> clearanceBoard(const std::vector<StoredEpisode>& rows, int bins) {
+  if (bins < 1) throw std::invalid_argument("--bins must be >= 1");
+  // Per scene and size: the clearance range, then per variant the bin counts.
+  std::map<std::pair<std::string, double>, std::pair<double, double>> range;
+  for (const auto& r : rows) {
+    const double c = 2e6 * r.metric("radial_clearance_m");
+    auto [it, fresh] = range.emplace(std::make_pair(r.scene, r.diameter_mm), std::make_pair(c, c));
+    if (!fresh) it->second = {std::min(it->second.first, c), std::max(it->second.second, c)};
+  }
+  std::map<std::tuple<std::string, double, std::string>, ClearanceRow> board;
+  for (const auto& r : rows) {
+    const auto [lo, hi] = range.at({r.scene, r.diameter_mm});
+    auto& row = board[{r.scene, r.diameter_mm, r.variant()}];
+    if (row.cells.empty()) {
+      row.scene = r.scene;
+      row.diameter_mm = r.diameter_mm;
+      row.controller = r.variant();
+      const double w = (hi - lo) / bins;
+      for (int b = 0; b < bins; ++b) {
+        ClearanceCell cell;
+        cell.lo_um = lo + b * w;
+        cell.hi_um = b + 1 == bins ? hi : lo + (b + 1) * w;
+        row.cells.push_back(cell);
+      }
+    }
+    const double c = 2e6 * r.metric("radial_clearance_m");
+    int b = hi > lo ? static_cast<int>((c - lo) / (hi - lo) * bins) : 0;
+    b = std::clamp(b, 0, bins - 1);
+    ++row.cells[b].n;
+    if (r.success) ++row.cells[b].successes;
+  }
+  std::vector<ClearanceRow> out;
+  for (auto& [k, row] : board) {
+    for (auto& cell : row.cells) cell.ci = wilson(cell.successes, cell.n);
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+std::string clearanceMarkdown(const std::vector<ClearanceRow>& rows) {
+  std::string md;
+  std::string table;
+  char b[160];
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    if (i == 0 || r.scene != rows[i - 1].scene || r.diameter_mm != rows[i - 1].diameter_mm) {
+      std::snprintf(b, sizeof b, "\n### %s, %g mm: success by realized diametral clearance [µm]\n\n| controller |",
+                    r.scene.c_str(), r.diameter_mm);
+      md += b;
+      for (const auto& c : r.cells) {
+        std::snprintf(b, sizeof b, " %.1f to %.1f |", c.lo_um, c.hi_um);
+        md += b;
+      }
+      md += "\n|---|";
+      for (std::size_t k = 0; k < r.cells.size(); ++k) md += "---|";
+      md += "\n";
+    }
+    md += "| " + r.controller + " |";
+    for (const auto& c : r.cells) {
+      if (c.n == 0) {
+        md += " — |";
+        continue;
+      }
+      std::snprintf(b, sizeof b, " %ld/%ld: %.0f%% [%.0f–%.0f%%] |", c.successes, c.n, 100.0 * c.successes / c.n,
+                    100 * c.ci.lo, 100 * c.ci.hi);
+      md += b;
+    }
+    md += "\n";
+  }
+  return md;
 }
 
 std::string latencyMarkdown(const std::vector<StoredEpisode>& rows) {

@@ -83,6 +83,8 @@ ResultsDb::ResultsDb(const std::string& path) : path_(path) {
       if (!have.count(m)) exec("ALTER TABLE episodes ADD COLUMN " + m + " REAL");
     for (const char* c : kTextColumns)
       if (!have.count(c)) exec(std::string("ALTER TABLE episodes ADD COLUMN ") + c + " TEXT");
+    exec("CREATE TABLE IF NOT EXISTS history (recorded_at TEXT, code_version TEXT, suite TEXT, controller TEXT, "
+         "metric TEXT, value REAL, PRIMARY KEY (suite, controller, code_version, metric))");
   } catch (const std::exception& e) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -179,6 +181,42 @@ std::vector<StoredEpisode> ResultsDb::rows(const std::string& suite) const {
     r.misalign_y_rad = sqlite3_column_double(s.s, i++);
     r.success = sqlite3_column_int(s.s, i++) != 0;
     for (const auto& m : names) r.metrics[m] = sqlite3_column_double(s.s, i++);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+void ResultsDb::appendHistory(const std::vector<HistoryRow>& rows) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  exec("BEGIN IMMEDIATE");
+  try {
+    Statement s(db_, "INSERT OR REPLACE INTO history (recorded_at, code_version, suite, controller, metric, value) "
+                     "VALUES (?, ?, ?, ?, ?, ?)");
+    for (const auto& r : rows) {
+      sqlite3_reset(s.s);
+      s.text(1, r.recorded_at);
+      s.text(2, r.code_version);
+      s.text(3, r.suite);
+      s.text(4, r.controller);
+      s.text(5, r.metric);
+      s.real(6, r.value);
+      if (sqlite3_step(s.s) != SQLITE_DONE) throw std::runtime_error(path_ + ": sqlite: " + sqlite3_errmsg(db_));
+    }
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+std::vector<ResultsDb::HistoryRow> ResultsDb::history(const std::string& suite) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_, std::string("SELECT recorded_at, code_version, suite, controller, metric, value FROM history") +
+                       (suite.empty() ? "" : " WHERE suite = ?") + " ORDER BY recorded_at, suite, controller, metric");
+  if (!suite.empty()) s.text(1, suite);
+  std::vector<HistoryRow> out;
+  while (sqlite3_step(s.s) == SQLITE_ROW) {
+    HistoryRow r{s.col(0), s.col(1), s.col(2), s.col(3), s.col(4), sqlite3_column_double(s.s, 5)};
     out.push_back(std::move(r));
   }
   return out;

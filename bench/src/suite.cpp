@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 const std::set<std::string> kEpisodeKeys = {"scene",    "fit",          "diameter_mm",  "realization", "controller",
                                             "seed",     "misalign_rad", "offset_m",     "gains",       "params",
                                             "time_limit_s", "settle_s", "settle_push_N", "group",      "trace", "budget_us", "label",
-                                            "set"};
+                                            "set", "samples"};
 // Keys whose single value is itself a list (a sweep over them is a list of lists).
 const std::set<std::string> kVectorKeys = {"misalign_rad", "offset_m"};
 
@@ -92,11 +92,18 @@ std::string flowText(const YAML::Node& n) {
   return e.c_str();
 }
 
+// What an entry says besides the episode's options: store its trace, and how many
+// samples (seeds seed, seed + 1, ...) of it to run.
+struct Extras {
+  bool trace = false;
+  int samples = 1;
+};
+
 // A sweep's dimension over one override is keyed "set:DOTTED.KEY".
 const std::string kSetPrefix = "set:";
 
 // One episode from a mapping of single values, on top of `base`.
-void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, EpisodeOptions& o, bool& trace) {
+void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, EpisodeOptions& o, Extras& x) {
   for (const auto& [k, v] : kv) {
     if (k.rfind(kSetPrefix, 0) == 0) {
       o.set.push_back({k.substr(kSetPrefix.size()), flowText(v)});
@@ -150,10 +157,14 @@ void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, Epi
       applyParams(c, v, k, o.params);
     } else if (k == "params") {
       applyParams(c, v, k, o.params);
+    } else if (k == "samples") {
+      const double n = number(c, v, k);
+      if (n < 1 || n > 100000 || n != std::floor(n)) c.fail(v, k, "must be an integer from 1 to 100000, got " + v.Scalar());
+      x.samples = static_cast<int>(n);
     } else if (k == "trace") {
       if (!v.IsScalar()) c.fail(v, k, "expected true or false");
       try {
-        trace = v.as<bool>();
+        x.trace = v.as<bool>();
       } catch (const YAML::Exception&) {
         c.fail(v, k, "expected true or false, got '" + v.Scalar() + "'");
       }
@@ -176,9 +187,21 @@ std::map<std::string, YAML::Node> entries(const Ctx& c, const YAML::Node& n, con
   return kv;
 }
 
+// The entry's samples: the same episode with seeds seed, seed + 1, ...
+void pushSamples(const EpisodeOptions& o, const YAML::Node& n, const Extras& x,
+                 std::vector<std::pair<EpisodeOptions, YAML::Node>>& out, std::vector<bool>& trace) {
+  for (int i = 0; i < x.samples; ++i) {
+    EpisodeOptions e = o;
+    e.seed = o.seed + static_cast<std::uint64_t>(i);
+    out.emplace_back(e, n);
+    trace.push_back(x.trace);
+  }
+}
+
 // Expands a sweep mapping: list-valued keys are dimensions, others are constants.
 void expandSweep(const Ctx& c, const YAML::Node& n, const std::string& where, const EpisodeOptions& base,
-                 bool base_trace, std::vector<std::pair<EpisodeOptions, YAML::Node>>& out, std::vector<bool>& trace) {
+                 const Extras& base_extras, std::vector<std::pair<EpisodeOptions, YAML::Node>>& out,
+                 std::vector<bool>& trace) {
   auto kv = entries(c, n, where);
   std::vector<std::pair<std::string, std::vector<YAML::Node>>> dims;
   std::map<std::string, YAML::Node> constants;
@@ -215,10 +238,9 @@ void expandSweep(const Ctx& c, const YAML::Node& n, const std::string& where, co
     auto single = constants;
     for (std::size_t d = 0; d < dims.size(); ++d) single[dims[d].first] = dims[d].second[idx[d]];
     EpisodeOptions o = base;
-    bool t = base_trace;
-    applyEpisode(c, single, o, t);
-    out.emplace_back(o, n);
-    trace.push_back(t);
+    Extras x = base_extras;
+    applyEpisode(c, single, o, x);
+    pushSamples(o, n, x, out, trace);
     std::size_t d = dims.size();
     while (d > 0) {
       --d;
@@ -273,7 +295,7 @@ Suite loadSuite(const std::string& path) {
   suite.path = path;
   suite.name = fs::path(path).stem().string();
   EpisodeOptions base;
-  bool base_trace = false;
+  Extras base_extras;
   std::vector<std::pair<EpisodeOptions, YAML::Node>> expanded;
   for (const auto& e : root) {
     const std::string k = e.first.Scalar();
@@ -281,24 +303,23 @@ Suite loadSuite(const std::string& path) {
       c.fail(e.first, k, "unknown key (known: name, description, defaults, episodes, sweep, sweeps)");
   }
   if (root["name"]) suite.name = text(c, root["name"], "name");
-  if (root["defaults"]) applyEpisode(c, entries(c, root["defaults"], "defaults"), base, base_trace);
+  if (root["defaults"]) applyEpisode(c, entries(c, root["defaults"], "defaults"), base, base_extras);
   if (!root["episodes"] && !root["sweep"] && !root["sweeps"])
     throw SuiteError(path + ":1: a suite needs `episodes`, `sweep` or `sweeps`");
   if (const auto eps = root["episodes"]) {
     if (!eps.IsSequence()) c.fail(eps, "episodes", "expected a list of episodes");
     for (std::size_t i = 0; i < eps.size(); ++i) {
       EpisodeOptions o = base;
-      bool t = base_trace;
-      applyEpisode(c, entries(c, eps[i], "episodes[" + std::to_string(i) + "]"), o, t);
-      expanded.emplace_back(o, eps[i]);
-      suite.trace.push_back(t);
+      Extras x = base_extras;
+      applyEpisode(c, entries(c, eps[i], "episodes[" + std::to_string(i) + "]"), o, x);
+      pushSamples(o, eps[i], x, expanded, suite.trace);
     }
   }
-  if (const auto sw = root["sweep"]) expandSweep(c, sw, "sweep", base, base_trace, expanded, suite.trace);
+  if (const auto sw = root["sweep"]) expandSweep(c, sw, "sweep", base, base_extras, expanded, suite.trace);
   if (const auto sws = root["sweeps"]) {
     if (!sws.IsSequence()) c.fail(sws, "sweeps", "expected a list of sweep mappings");
     for (std::size_t i = 0; i < sws.size(); ++i)
-      expandSweep(c, sws[i], "sweeps[" + std::to_string(i) + "]", base, base_trace, expanded, suite.trace);
+      expandSweep(c, sws[i], "sweeps[" + std::to_string(i) + "]", base, base_extras, expanded, suite.trace);
   }
   for (auto& [o, node] : expanded) {
     o.suite = suite.name;

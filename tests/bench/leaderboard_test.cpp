@@ -37,6 +37,42 @@ StoredEpisode episode(const std::string& ctrl, bool ok, double f, double t, doub
   return e;
 }
 
+// Clearance bins: equal width from the smallest to the largest realized clearance
+// of the table; counts, rates and intervals per variant and bin.
+TEST(ClearanceBoard, BinsTheRealizedClearanceAndCountsSuccesses) {
+  std::vector<StoredEpisode> rows;
+  auto add = [&](const std::string& ctrl, double diametral_um, bool ok) {
+    StoredEpisode e = episode(ctrl, ok, 10, 0.1, ok ? 1.0 : -1, 2);
+    e.metrics["radial_clearance_m"] = diametral_um * 0.5e-6;
+    rows.push_back(e);
+  };
+  // Clearances -20 ... +40 µm: with 3 bins, [-20, 0), [0, 20), [20, 40].
+  for (double c : {-20.0, -10.0, 5.0, 15.0, 25.0, 40.0}) add("a", c, c > 10);
+  for (double c : {-15.0, 30.0}) add("b", c, true);
+  const auto board = clearanceBoard(rows, 3);
+  ASSERT_EQ(board.size(), 2u);
+  const auto& a = board[0];
+  EXPECT_EQ(a.controller, "a");
+  ASSERT_EQ(a.cells.size(), 3u);
+  EXPECT_NEAR(a.cells[0].lo_um, -20, 1e-9);
+  EXPECT_NEAR(a.cells[1].lo_um, 0, 1e-9);
+  EXPECT_NEAR(a.cells[2].hi_um, 40, 1e-9);
+  EXPECT_EQ(a.cells[0].n, 2);
+  EXPECT_EQ(a.cells[0].successes, 0);
+  EXPECT_EQ(a.cells[1].n, 2);
+  EXPECT_EQ(a.cells[1].successes, 1);
+  EXPECT_EQ(a.cells[2].n, 2);  // the largest clearance falls in the last, closed bin
+  EXPECT_EQ(a.cells[2].successes, 2);
+  EXPECT_NEAR(a.cells[1].ci.lo, wilson(1, 2).lo, 1e-15);
+  EXPECT_EQ(board[1].cells[0].n, 1);
+  EXPECT_EQ(board[1].cells[1].n, 0);
+  EXPECT_EQ(board[1].cells[2].successes, 1);
+  const std::string md = clearanceMarkdown(board);
+  EXPECT_NE(md.find("| a | 0/2: 0%"), std::string::npos) << md;
+  EXPECT_NE(md.find(" — |"), std::string::npos) << md;
+  EXPECT_THROW(clearanceBoard(rows, 0), std::invalid_argument);
+}
+
 TEST(Leaderboard, AggregatesPerController) {
   std::vector<StoredEpisode> rows = {episode("a", true, 10, 1, 2.0, 5), episode("a", true, 30, 2, 4.0, 7),
                                      episode("a", false, 95, 6, -1, 9), episode("b", false, 50, 3, -1, 4)};

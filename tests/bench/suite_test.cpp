@@ -62,6 +62,25 @@ TEST(Suite, ListOfEpisodesTakesEveryKey) {
   EXPECT_NE(s.episodes[0].key, s.episodes[1].key);
 }
 
+TEST(Suite, SamplesRepeatAnEntryWithConsecutiveSeeds) {
+  const auto path = writeSuite("samples.yaml",
+                               "name: s\ndefaults: {realization: sampled, seed: 10, time_limit_s: 0.1}\n"
+                               "sweep: {controller: [pd_l, dwdob], samples: 3}\n");
+  const Suite s = loadSuite(path);
+  ASSERT_EQ(s.episodes.size(), 6u);
+  std::set<std::string> keys;
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(s.episodes[i].options.seed, 10u + i % 3);
+    EXPECT_EQ(s.episodes[i].options.controller, i < 3 ? "pd_l" : "dwdob");
+    keys.insert(s.episodes[i].key);
+  }
+  EXPECT_EQ(keys.size(), 6u);
+  EXPECT_NE(errorOf(writeSuite("bad_samples.yaml", "sweep: {controller: pd_l, samples: 0}\n")).find("samples"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeSuite("bad_samples2.yaml", "sweep: {controller: pd_l, samples: 2.5}\n")).find("samples"),
+            std::string::npos);
+}
+
 TEST(Suite, SweepIsTheCartesianProductInRowMajorOrder) {
   const auto path = writeSuite("sweep.yaml", R"(name: sw
 defaults: {time_limit_s: 1}

@@ -21,6 +21,15 @@ struct RunCommand {
 };
 int run(const RunCommand& c);
 int leaderboard(const std::string& db, const std::string& suite);
+// The nightly history: `record` appends the suite's headline figures under this
+// code version (success rate, median peak |F| and |T|, median latency p99 and the
+// episode count per controller variant) to the database's history table;
+// `json_out` writes them as Google Benchmark JSON (one "benchmark" per figure,
+// for benchmark-tracking tools); `csv_out` writes the whole history; the history
+// is printed as Markdown.
+int history(const std::string& db, const std::string& suite, bool record, const std::string& json_out,
+            const std::string& csv_out);
+int clearanceLeaderboard(const std::string& db, const std::string& suite, int bins);
 // Merges results databases into `out` (ResultsDb::merge); exit 1 on a conflict.
 int merge(const std::string& out, const std::vector<std::string>& inputs);
 int latency(const std::string& db, const std::string& suite);

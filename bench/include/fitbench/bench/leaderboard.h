@@ -37,6 +37,24 @@ struct BoardRow {
 // Rows ordered by scene, fit, size, then success rate (desc) and median peak |F|.
 std::vector<BoardRow> leaderboard(const std::vector<StoredEpisode>& rows);
 std::string leaderboardMarkdown(const std::vector<BoardRow>& rows);
+// Success against the realized clearance (the Monte Carlo tolerance leaderboard):
+// per scene and size, the realized diametral clearance (2 × radial_clearance_m;
+// negative: interference) of all its episodes split into `bins` equal-width
+// bins from the smallest to the largest; per controller variant and bin, the
+// successes, episodes and the Wilson interval.
+struct ClearanceCell {
+  double lo_um = 0, hi_um = 0;  // [lo, hi), the last bin closed
+  long n = 0, successes = 0;
+  Interval ci;
+};
+struct ClearanceRow {
+  std::string scene, controller;
+  double diameter_mm = 0;
+  std::vector<ClearanceCell> cells;
+};
+std::vector<ClearanceRow> clearanceBoard(const std::vector<StoredEpisode>& rows, int bins);  // bins >= 1
+std::string clearanceMarkdown(const std::vector<ClearanceRow>& rows);
+
 // Per controller, over its episodes: median p50, median and worst p99 and p99.9,
 // worst single update, and cycles over each episode's budget (summed).
 std::string latencyMarkdown(const std::vector<StoredEpisode>& rows);

@@ -59,6 +59,16 @@ class ResultsDb {
   };
   MergeReport merge(const std::vector<std::string>& inputs);
 
+  // The nightly history (table `history`): one row per suite, controller variant,
+  // code version and metric, with the time it was recorded. Recording the same
+  // suite, variant, version and metric again replaces its row.
+  struct HistoryRow {
+    std::string recorded_at, code_version, suite, controller, metric;
+    double value = 0;
+  };
+  void appendHistory(const std::vector<HistoryRow>& rows);
+  std::vector<HistoryRow> history(const std::string& suite = "") const;  // oldest first
+
   // All rows (suite empty) or those of one suite, oldest first.
   std::vector<StoredEpisode> rows(const std::string& suite = "") const;
   long count() const;
