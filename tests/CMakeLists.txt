@@ -59,3 +59,8 @@ add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/inst
                                    ${PROJECT_SOURCE_DIR})
 fitbench_test(merge_test bench/merge_test.cpp)
 target_link_libraries(merge_test PRIVATE fitbench::bench SQLite::SQLite3)
+
+# fitbench on a real single-node Slurm cluster (root; skipped otherwise).
+add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:fitbench>
+                                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -17,6 +17,12 @@ packages=(
   python3-matplotlib                   # the report's plots (tools/report.py)
 )
 
+# With --tests (tools/test.sh): what the tests need besides, a single-node Slurm
+# cluster (tests/slurm/).
+if [ "${1:-}" = "--tests" ]; then
+  packages+=(slurm-wlm munge)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

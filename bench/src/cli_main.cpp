@@ -373,6 +373,20 @@ int main(int argc, char** argv) {
   run->add_option("--shard", shard, "run shard K of N (K/N, 1 <= K <= N): a deterministic part of the suite, "
                                     "partitioned by episode configuration");
 
+  auto* slm = app.add_subcommand("slurm", "Write (and with --submit, submit) an sbatch job array running a suite in "
+                                          "shards, and a dependent job merging them into a leaderboard and report");
+  cli::SlurmCommand sc;
+  slm->add_option("SUITE", sc.suite, "suite name (bench/suites/NAME.yaml) or path (default: paper)");
+  slm->add_option("--shards", sc.shards, "array tasks, one shard each")->check(CLI::Range(1, 100000))->capture_default_str();
+  slm->add_option("--cpus-per-task", sc.cpus_per_task, "cores per task (its --jobs)")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  slm->add_option("--partition", sc.partition, "Slurm partition (default: the cluster's)");
+  slm->add_option("--time", sc.time, "time limit per job, [D-]HH:MM:SS (default: the partition's)");
+  slm->add_option("--out", sc.out, "directory on shared storage for scripts, shard databases, logs, results")
+      ->capture_default_str();
+  slm->add_flag("--submit", sc.submit, "submit both jobs with sbatch and print their ids");
+
   auto* mrg = app.add_subcommand("merge", "Merge results databases (e.g. shards) into OUT: the union, idempotent; "
                                           "refuses rows with the same key and different results");
   std::string merge_out;
@@ -427,6 +441,15 @@ int main(int argc, char** argv) {
       std::printf("fitbench %s\ncode_version %s\ndata %s\n", FITBENCH_PROJECT_VERSION, bench::codeVersion(),
                   scenes::dataDirectory().c_str());
       return 0;
+    }
+    if (*slm) {
+      try {
+        return cli::slurm(sc);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      } catch (const bench::SuiteError& e) {
+        throw UsageError(e.what());
+      }
     }
     if (*mrg) {
       try {

@@ -1,6 +1,7 @@
 #include "fitbench/bench/commands.h"
 
 #include <atomic>
+#include <cctype>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -101,6 +102,113 @@ int run(const RunCommand& c) {
     if (cmp.regressed && rc == 0) rc = 3;
   }
   return rc;
+}
+
+namespace {
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs a command, returns its standard output; throws with it on failure.
+std::string capture(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run `" + cmd + "`");
+  std::string out;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int rc = pclose(p);
+  if (rc != 0) throw std::runtime_error("`" + cmd + "` failed: " + out);
+  return out;
+}
+
+std::string sbatchJobId(const std::string& parsable) {
+  std::string id = parsable.substr(0, parsable.find_first_of(";\n"));
+  if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
+    throw std::runtime_error("sbatch printed no job id: " + parsable);
+  return id;
+}
+
+}  // namespace
+
+int slurm(const SlurmCommand& c) {
+  if (c.shards < 1) throw std::invalid_argument("slurm: --shards must be >= 1");
+  if (c.cpus_per_task < 1) throw std::invalid_argument("slurm: --cpus-per-task must be >= 1");
+  if (!c.time.empty()) {
+    std::size_t i = 0;
+    const std::string& t = c.time;
+    const auto digits = [&](std::size_t n) {
+      for (std::size_t k = 0; k < n; ++k, ++i)
+        if (i >= t.size() || !std::isdigit(static_cast<unsigned char>(t[i]))) return false;
+      return true;
+    };
+    if (const auto dash = t.find('-'); dash != std::string::npos) {
+      if (dash == 0 || !digits(dash) || t[i++] != '-') throw std::invalid_argument("slurm: --time '" + t + "': expected [D-]HH:MM:SS");
+    }
+    if (!(digits(2) && i < t.size() && t[i++] == ':' && digits(2) && i < t.size() && t[i++] == ':' && digits(2) &&
+          i == t.size()))
+      throw std::invalid_argument("slurm: --time '" + t + "': expected [D-]HH:MM:SS");
+  }
+  const std::string suite_path = fs::absolute(c.suite.empty() ? defaultSuitePath() : suitePath(c.suite)).string();
+  const Suite suite = loadSuite(suite_path);  // validated before anything is written
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("slurm: cannot find this executable's path");
+  const fs::path out = fs::absolute(c.out);
+  fs::create_directories(out / "shards");
+  fs::create_directories(out / "logs");
+  const std::string q_exe = shellQuote(exe.string()), q_out = shellQuote(out.string());
+  std::string common;
+  if (!c.partition.empty()) common += "#SBATCH --partition=" + c.partition + "\n";
+  if (!c.time.empty()) common += "#SBATCH --time=" + c.time + "\n";
+  const std::string n = std::to_string(c.shards);
+  const fs::path array = out / ("fitbench_" + suite.name + "_shards.sbatch");
+  const fs::path merge_script = out / ("fitbench_" + suite.name + "_merge.sbatch");
+  {
+    std::ofstream f(array);
+    f << "#!/bin/bash\n"
+      << "# fitbench suite '" << suite.name << "' (" << suite.episodes.size() << " episodes) in " << n
+      << " shards: array task K runs shard K/" << n << ".\n"
+      << "#SBATCH --job-name=fitbench-" << suite.name << "\n"
+      << "#SBATCH --array=1-" << n << "\n"
+      << "#SBATCH --cpus-per-task=" << c.cpus_per_task << "\n"
+      << "#SBATCH --output=" << (out / "logs" / "shard-%a.out").string() << "\n"
+      << common << "set -euo pipefail\n"
+      << "exec " << q_exe << " run " << shellQuote(suite_path) << " --shard \"${SLURM_ARRAY_TASK_ID}/" << n << "\""
+      << " --db " << q_out << "/shards/shard-\"${SLURM_ARRAY_TASK_ID}\".db --jobs \"${SLURM_CPUS_PER_TASK:-"
+      << c.cpus_per_task << "}\" --quiet\n";
+    if (!f) throw std::runtime_error(array.string() + ": cannot write");
+  }
+  {
+    std::ofstream f(merge_script);
+    f << "#!/bin/bash\n"
+      << "# Merges the shards of fitbench suite '" << suite.name << "', writes its leaderboard and report.\n"
+      << "#SBATCH --job-name=fitbench-" << suite.name << "-merge\n"
+      << "#SBATCH --output=" << (out / "logs" / "merge.out").string() << "\n"
+      << common << "set -euo pipefail\n"
+      << q_exe << " merge " << q_out << "/merged.db " << q_out << "/shards/shard-*.db\n"
+      << q_exe << " leaderboard --db " << q_out << "/merged.db --suite " << shellQuote(suite.name) << " > " << q_out
+      << "/leaderboard.md\n"
+      << q_exe << " report --db " << q_out << "/merged.db --suite " << shellQuote(suite.name) << " --out " << q_out
+      << "/report\n";
+    if (!f) throw std::runtime_error(merge_script.string() + ": cannot write");
+  }
+  fs::permissions(array, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+  fs::permissions(merge_script, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+  std::printf("slurm: %s (%d array tasks over %zu episodes)\nslurm: %s (after the array)\n", array.c_str(), c.shards,
+              suite.episodes.size(), merge_script.c_str());
+  if (c.submit) {
+    const std::string a = sbatchJobId(capture("sbatch --parsable " + shellQuote(array.string())));
+    const std::string m =
+        sbatchJobId(capture("sbatch --parsable --dependency=afterok:" + a + " " + shellQuote(merge_script.string())));
+    std::printf("submitted: array job %s, merge job %s\n", a.c_str(), m.c_str());
+  } else {
+    std::printf("submit: jid=$(sbatch --parsable %s) && sbatch --dependency=afterok:$jid %s\n", array.c_str(),
+                merge_script.c_str());
+  }
+  return 0;
 }
 
 int merge(const std::string& out, const std::vector<std::string>& inputs) {

@@ -20,6 +20,20 @@ struct RunCommand {
   int shard_k = 1, shard_n = 1;  // run shard K of N (suite.h, shardOf)
 };
 int run(const RunCommand& c);
+
+// `fitbench slurm`: writes an sbatch job array (task K runs shard K/N into
+// OUT/shards/shard-K.db) and a merge job (merge, leaderboard, report) into OUT;
+// with `submit`, submits both, the merge with --dependency=afterok on the array,
+// and prints the job ids. The fitbench that writes the scripts is the one they run.
+struct SlurmCommand {
+  std::string suite;           // empty: the default suite
+  int shards = 2;
+  int cpus_per_task = 1;       // --jobs of each shard
+  std::string partition, time;  // empty: the cluster's defaults; time as [D-]HH:MM:SS
+  std::string out = "results/slurm";
+  bool submit = false;
+};
+int slurm(const SlurmCommand& c);
 int leaderboard(const std::string& db, const std::string& suite);
 // The nightly history: `record` appends the suite's headline figures under this
 // code version (success rate, median peak |F| and |T|, median latency p99 and the
