@@ -64,3 +64,5 @@ target_link_libraries(merge_test PRIVATE fitbench::bench SQLite::SQLite3)
 add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:fitbench>
                                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME nightly_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/nightly_test.sh ${CMAKE_BINARY_DIR}
+                                   ${PROJECT_SOURCE_DIR})
