@@ -215,5 +215,34 @@ TEST(Report, WritesMarkdownAndSelfContainedHtmlWithThePapersFigures) {
   EXPECT_NE(html.find("dwdob"), std::string::npos);
 }
 
+// A sampled fit sweep and a recorded history: the report plots success against
+// the realized clearance per size and each headline metric over the history.
+TEST(Report, PlotsSuccessAgainstClearanceAndTheHistory) {
+  const fs::path p = tmp("sampled.yaml");
+  std::ofstream(p) << "name: sampled\ndefaults: {time_limit_s: 0.03, settle_s: 0.02, realization: sampled, "
+                      "samples: 2}\nsweep: {controller: [pd_l, impedance], fit: [H7/g6, H8/f7]}\n";
+  const Suite suite = loadSuite(p.string());
+  ASSERT_EQ(suite.episodes.size(), 8u);
+  const auto db_path = tmp("sampled.db").string();
+  {
+    ResultsDb db(db_path);
+    runSuite(suite, db, quiet());
+    std::set<double> clearances;
+    for (const auto& r : db.rows()) clearances.insert(r.metric("radial_clearance_m"));
+    EXPECT_GE(clearances.size(), 4u) << "each sample realizes its own clearance";
+  }
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(cli::history(db_path, "sampled", true, "", ""), 0);
+  const std::string printed = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(printed.find("| impedance | success_rate |"), std::string::npos) << printed;
+  const fs::path out = fs::temp_directory_path() / "fitbench_db_test" / "sampled_report";
+  fs::remove_all(out);
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(cli::report(db_path, "sampled", out.string()), 0);
+  ::testing::internal::GetCapturedStdout();
+  for (const char* f : {"success_vs_clearance_20mm.png", "history.csv", "history_success_rate.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
 }  // namespace
 }  // namespace fitbench::bench
