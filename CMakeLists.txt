@@ -13,6 +13,18 @@ include(GNUInstallDirs)
 include(FitbenchDependencies)
 include(FitbenchIsa)
 
+# Sanitizers for the whole build (tools/sanitize.sh): e.g. address,undefined.
+# Every test runs under them; a report fails the test (no recovery).
+set(FITBENCH_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined (empty: none)")
+if(FITBENCH_SANITIZE)
+  if(NOT FITBENCH_SANITIZE MATCHES "^[a-z,]+$")
+    message(FATAL_ERROR "FITBENCH_SANITIZE: '${FITBENCH_SANITIZE}' is not a comma-separated list of sanitizers")
+  endif()
+  add_compile_options(-fsanitize=${FITBENCH_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${FITBENCH_SANITIZE})
+  message(STATUS "fitbench sanitizers: ${FITBENCH_SANITIZE}")
+endif()
+
 # Warnings for the project's own code only (third-party includes are SYSTEM).
 add_library(fitbench_warnings INTERFACE)
 target_compile_options(fitbench_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -40,6 +40,7 @@ fi
 
 build_dir=${FITBENCH_BUILD_DIR:-build}
 if [ ! -f "$build_dir/build.ninja" ]; then
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  # shellcheck disable=SC2086  # FITBENCH_CMAKE_ARGS: extra configure options, word-split
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release ${FITBENCH_CMAKE_ARGS:-} >/dev/null
 fi
 cmake --build "$build_dir" -- -j"$(nproc)" >&2

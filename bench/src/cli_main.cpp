@@ -1,6 +1,7 @@
 // fitbench's command line (fitbench/bench/main.h). Exit codes: 0 success, 1
 // runtime failure, 2 usage error (bad option, file or value).
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "fitbench/bench/suite.h"
 #include "fitbench/bench/commands.h"
 #include "fitbench/bench/main.h"
+#include "fitbench/bench/ranges.h"
 #include "fitbench/controllers/controller.h"
 #include "fitbench/meshes/connector.h"
 #include "fitbench/meshes/iso286.h"
@@ -35,6 +37,17 @@ struct UsageError : std::runtime_error {
 };
 
 std::string defaultUrdf() { return scenes::dataDirectory() + "/scenes/robots/panda_ft.urdf"; }
+
+// A seed, the full 64 bits exactly (CLI11's integer parse wraps negatives and overflows).
+std::uint64_t parseSeed(const std::string& t) {
+  errno = 0;
+  char* end = nullptr;
+  const bool digits = !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+  const unsigned long long v = digits ? std::strtoull(t.c_str(), &end, 10) : 0;
+  if (!digits || errno == ERANGE || *end != '\0')
+    throw UsageError("--seed '" + t + "': expected an integer in [0, 18446744073709551615]");
+  return v;
+}
 
 // "key=v1,v2,..." or "key=text" into Params.
 controllers::Params parseParams(const std::vector<std::string>& items) {
@@ -303,6 +316,7 @@ int main(int argc, char** argv) {
   demo->add_option("--param", demo_params, "controller parameter KEY=VALUE[,VALUE...] (repeatable)");
 
   auto* ctrls = app.add_subcommand("controllers", "List the registered controllers and their parameters");
+  auto* ranges = app.add_subcommand("ranges", "Print the accepted range of every numeric episode option (Markdown)");
   auto* version = app.add_subcommand("version", "Print the version, the code version results are stored under, "
                                                 "and the data directory in use");
 
@@ -325,7 +339,8 @@ int main(int argc, char** argv) {
   mesh->add_option("--shape", mesh_shape, "round or square")->capture_default_str();
   mesh->add_option("--realization", mesh_realization, "max_material, mid, min_material or sampled")
       ->capture_default_str();
-  mesh->add_option("--seed", mesh_spec.seed, "seed for --realization sampled")->capture_default_str();
+  std::string mesh_seed = "0";
+  mesh->add_option("--seed", mesh_seed, "seed for --realization sampled, 0 to 18446744073709551615")->capture_default_str();
   mesh->add_option("--format", mesh_formats, "stl, obj, glb (repeatable)")->delimiter(',');
   std::string mesh_thread, mesh_connector;
   mesh->add_option("--thread", mesh_thread, "write an ISO metric screw and nut instead (M4, M5, M6, M8, M10, M12; 6g/6H)");
@@ -342,13 +357,17 @@ int main(int argc, char** argv) {
   episode->add_option("--controller", ep.controller, "registered controller (see `fitbench controllers`)")
       ->capture_default_str();
   episode->add_option("--param", ep_params, "controller parameter KEY=VALUE[,VALUE...] (repeatable)");
-  episode->add_option("--seed", ep.seed, "seed of the part realization and sensor noise")->capture_default_str();
+  std::string ep_seed = "0";
+  episode->add_option("--seed", ep_seed, "seed of the part realization and sensor noise, 0 to 18446744073709551615")
+      ->capture_default_str();
   episode->add_option("--misalign-rad", ep_misalign, "initial tilt WX,WY about world x, y [rad]");
   episode->add_option("--offset-m", ep_offset, "initial lateral tip offset DX,DY [m]");
   episode->add_option("--time-limit", ep.time_limit_s, "simulated seconds")->capture_default_str();
   episode->add_option("--trace", ep.trace_csv, "write a per-cycle trace to this CSV file");
   episode->add_option("--settle-s", ep.settle_s, "seating phase before the controller starts [s] (0: none)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  episode->add_option("--max-duration-s", ep.max_duration_s, "raise the bound of --time-limit and --settle-s (up to 86400)")
+      ->capture_default_str();
   episode->add_option("--budget-us", ep.budget_us, "controller-update budget for the over-budget count")
       ->check(CLI::PositiveNumber)->capture_default_str();
   episode->add_flag("--json", ep_json, "print exactly one JSON object");
@@ -437,6 +456,10 @@ int main(int argc, char** argv) {
   try {
     if (*demo) return runDemo(controller, parseParams(demo_params), duration, substeps, urdf, !no_friction);
     if (*ctrls) return listControllers();
+    if (*ranges) {
+      std::printf("%s", bench::rangesMarkdown().c_str());
+      return 0;
+    }
     if (*version) {
       std::printf("fitbench %s\ncode_version %s\ndata %s\n", FITBENCH_PROJECT_VERSION, bench::codeVersion(),
                   scenes::dataDirectory().c_str());
@@ -490,6 +513,7 @@ int main(int argc, char** argv) {
     if (*rep) return cli::report(db, suite_filter, report_out);
     if (*fit) return printFit(designation, nominal_mm, fit_json);
     if (*episode) {
+      ep.seed = parseSeed(ep_seed);
       ep.params = parseParams(ep_params);
       for (const auto& item : ep_set) {
         try {
@@ -501,6 +525,7 @@ int main(int argc, char** argv) {
       return runEpisodeCommand(ep, ep_misalign, ep_offset, ep_json);
     }
     if (*mesh) {
+      mesh_spec.seed = parseSeed(mesh_seed);
       try {
         mesh_spec.shape = meshes::parsePairShape(mesh_shape);
         mesh_spec.realization = meshes::parseRealization(mesh_realization);

@@ -348,10 +348,10 @@ int exportResults(const std::string& db, const std::string& suite, const std::st
     for (const auto& n : names) std::fprintf(out, ",%s", n.c_str());
     std::fprintf(out, ",reason,trace_path,started_at,finished_at,label,overrides\n");
     for (const auto& r : rows) {
-      std::fprintf(out, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%ld,%s,%s,%s,%d", r.key.c_str(), csvField(r.code_version).c_str(),
+      std::fprintf(out, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%llu,%s,%s,%s,%d", r.key.c_str(), csvField(r.code_version).c_str(),
                   csvField(r.suite).c_str(), csvField(r.group).c_str(), csvField(r.scene).c_str(),
                   csvField(r.fit).c_str(), jsonNumber(r.diameter_mm).c_str(), r.realization.c_str(),
-                  csvField(r.controller).c_str(), r.seed, jsonNumber(r.misalign_x_rad).c_str(),
+                  csvField(r.controller).c_str(), static_cast<unsigned long long>(r.seed), jsonNumber(r.misalign_x_rad).c_str(),
                   jsonNumber(r.misalign_y_rad).c_str(), r.outcome.c_str(), r.success ? 1 : 0);
       for (const auto& n : names) std::fprintf(out, ",%s", jsonNumber(r.metric(n)).c_str());
       std::fprintf(out, ",%s,%s,%s,%s,%s,%s\n", csvField(r.reason).c_str(), csvField(r.trace_path).c_str(),

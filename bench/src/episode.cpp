@@ -1,4 +1,5 @@
 #include "fitbench/bench/episode.h"
+#include "fitbench/bench/ranges.h"
 
 #include <algorithm>
 #include <chrono>
@@ -53,10 +54,6 @@ std::string canonicalYaml(const std::string& text) {
   return e.c_str();
 }
 
-void requireFinite(double x, const char* field) {
-  if (!std::isfinite(x)) throw std::invalid_argument(std::string(field) + " must be finite");
-}
-
 scenes::PegInHoleConfig sceneConfig(const EpisodeOptions& opt, const std::string& path) {
   scenes::PegInHoleConfig cfg = scenes::loadPegInHoleScene(path, opt.set);
   if (cfg.connector.empty() && cfg.thread.empty()) {  // connectors and threads are nominal: no fit, size or realization
@@ -90,16 +87,15 @@ ResolvedEpisode resolveEpisode(const EpisodeOptions& in) {
   r.options = in;
   EpisodeOptions& o = r.options;
   r.scene_path = scenes::scenePath(o.scene);
-  if (o.diameter_mm != -1 && o.diameter_mm != 0 && !(o.diameter_mm > 0))
-    throw std::invalid_argument("diameter_mm must be > 0");
-  if (!(o.time_limit_s > 0) || !std::isfinite(o.time_limit_s)) throw std::invalid_argument("time_limit_s must be > 0");
-  if (!(o.settle_s >= 0) || !std::isfinite(o.settle_s)) throw std::invalid_argument("settle_s must be >= 0");
-  requireFinite(o.settle_push_N, "settle_push_N");
-  if (!(o.budget_us > 0) || !std::isfinite(o.budget_us)) throw std::invalid_argument("budget_us must be > 0");
-  requireFinite(o.misalign_rad.x(), "misalign_rad");
-  requireFinite(o.misalign_rad.y(), "misalign_rad");
-  requireFinite(o.offset_m.x(), "offset_m");
-  requireFinite(o.offset_m.y(), "offset_m");
+  // Every numeric option against its range (ranges.h): one table for suites and the CLI.
+  if (o.diameter_mm != -1 && o.diameter_mm != 0) checkRange("diameter_mm", o.diameter_mm);
+  checkRange("max_duration_s", o.max_duration_s);
+  checkRange("time_limit_s", o.time_limit_s, o.max_duration_s);
+  checkRange("settle_s", o.settle_s, o.max_duration_s);
+  checkRange("settle_push_N", o.settle_push_N);
+  checkRange("budget_us", o.budget_us);
+  for (double w : {o.misalign_rad.x(), o.misalign_rad.y()}) checkRange("misalign_rad", w);
+  for (double d : {o.offset_m.x(), o.offset_m.y()}) checkRange("offset_m", d);
   const scenes::PegInHoleConfig cfg = sceneConfig(o, r.scene_path);  // throws naming the scene field
   if (!cfg.thread.empty()) {  // ISO 261 thread: its name and nominal diameter
     o.fit = cfg.thread;
@@ -142,7 +138,7 @@ ResolvedEpisode resolveEpisode(const EpisodeOptions& in) {
   JsonObject j;
   j.add("scene", o.scene).add("scene_sha", fnv1aHex(readFile(r.scene_path))).add("fit", o.fit)
       .add("diameter_mm", o.diameter_mm).add("realization", o.realization).add("controller", o.controller)
-      .addRaw("params", params.str()).add("seed", static_cast<long>(o.seed))
+      .addRaw("params", params.str()).add("seed", static_cast<unsigned long long>(o.seed))
       .add("misalign_rad", std::vector<double>{o.misalign_rad.x(), o.misalign_rad.y()})
       .add("offset_m", std::vector<double>{o.offset_m.x(), o.offset_m.y()}).add("time_limit_s", o.time_limit_s)
       .add("settle_s", o.settle_s).add("settle_push_N", o.settle_push_N).add("budget_us", o.budget_us)

@@ -40,6 +40,11 @@ void JsonObject::key(const std::string& k) {
 }
 JsonObject& JsonObject::add(const std::string& k, double v) { key(k); body_ += jsonNumber(v); return *this; }
 JsonObject& JsonObject::add(const std::string& k, long v) { key(k); body_ += std::to_string(v); return *this; }
+JsonObject& JsonObject::add(const std::string& k, unsigned long long v) {
+  key(k);
+  body_ += std::to_string(v);
+  return *this;
+}
 JsonObject& JsonObject::add(const std::string& k, bool v) { key(k); body_ += v ? "true" : "false"; return *this; }
 JsonObject& JsonObject::add(const std::string& k, const std::string& v) { key(k); body_ += jsonString(v); return *this; }
 JsonObject& JsonObject::add(const std::string& k, const std::vector<double>& v) {

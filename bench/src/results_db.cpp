@@ -141,7 +141,7 @@ void ResultsDb::store(const ResolvedEpisode& e, const EpisodeResult& r, const st
                                  o.label, overrides})
       s.text(i++, v);
     s.real(i++, o.diameter_mm);
-    s.integer(i++, static_cast<long>(o.seed));
+    s.integer(i++, static_cast<long>(o.seed));  // bit for bit; read back as unsigned
     s.real(i++, o.misalign_rad.x());
     s.real(i++, o.misalign_rad.y());
     s.integer(i++, r.success ? 1 : 0);
@@ -176,7 +176,7 @@ std::vector<StoredEpisode> ResultsDb::rows(const std::string& suite) const {
                            &r.label, &r.overrides})
       *f = s.col(i++);
     r.diameter_mm = sqlite3_column_double(s.s, i++);
-    r.seed = sqlite3_column_int64(s.s, i++);
+    r.seed = static_cast<std::uint64_t>(sqlite3_column_int64(s.s, i++));
     r.misalign_x_rad = sqlite3_column_double(s.s, i++);
     r.misalign_y_rad = sqlite3_column_double(s.s, i++);
     r.success = sqlite3_column_int(s.s, i++) != 0;

@@ -2,13 +2,16 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <set>
 
+#include "fitbench/bench/ranges.h"
 #include "fitbench/controllers/controller.h"
 #include "fitbench/meshes/iso286.h"
 
@@ -21,7 +24,7 @@ namespace fs = std::filesystem;
 const std::set<std::string> kEpisodeKeys = {"scene",    "fit",          "diameter_mm",  "realization", "controller",
                                             "seed",     "misalign_rad", "offset_m",     "gains",       "params",
                                             "time_limit_s", "settle_s", "settle_push_N", "group",      "trace", "budget_us", "label",
-                                            "set", "samples"};
+                                            "set", "samples", "max_duration_s"};
 // Keys whose single value is itself a list (a sweep over them is a list of lists).
 const std::set<std::string> kVectorKeys = {"misalign_rad", "offset_m"};
 
@@ -128,12 +131,20 @@ void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, Epi
     else if (k == "group") o.group = text(c, v, k);
     else if (k == "label") o.label = text(c, v, k);
     else if (k == "diameter_mm") {
-      o.diameter_mm = number(c, v, k);
-      if (!(o.diameter_mm > 0)) c.fail(v, k, "must be > 0, got " + v.Scalar());
+      o.diameter_mm = number(c, v, k);  // ranges: checked by resolveEpisode (ranges.h)
     } else if (k == "seed") {
-      const double s = number(c, v, k);
-      if (s < 0 || s != std::floor(s)) c.fail(v, k, "must be a non-negative integer, got " + v.Scalar());
+      // Read as text: a double would round seeds beyond 2^53 and wrap beyond 2^64.
+      const std::string t = v.IsScalar() ? v.Scalar() : "";
+      errno = 0;
+      char* end = nullptr;
+      const unsigned long long s = t.empty() || t.find_first_not_of("0123456789") != std::string::npos
+                                       ? 0
+                                       : std::strtoull(t.c_str(), &end, 10);
+      if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE || *end != '\0')
+        c.fail(v, k, "'" + t + "' is not an integer in [0, 18446744073709551615]");
       o.seed = static_cast<std::uint64_t>(s);
+    } else if (k == "max_duration_s") {
+      o.max_duration_s = number(c, v, k);
     } else if (k == "misalign_rad") {
       o.misalign_rad = pair(c, v, k);
       o.has_misalign = true;
@@ -142,11 +153,8 @@ void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, Epi
       o.has_offset = true;
     } else if (k == "budget_us") {
       o.budget_us = number(c, v, k);
-      if (!(o.budget_us > 0)) c.fail(v, k, "must be > 0, got " + v.Scalar());
     } else if (k == "time_limit_s" || k == "settle_s" || k == "settle_push_N") {
       const double x = number(c, v, k);
-      if (k == "time_limit_s" && !(x > 0)) c.fail(v, k, "must be > 0, got " + v.Scalar());
-      if (k == "settle_s" && !(x >= 0)) c.fail(v, k, "must be >= 0, got " + v.Scalar());
       (k == "time_limit_s" ? o.time_limit_s : k == "settle_s" ? o.settle_s : o.settle_push_N) = x;
     } else if (k == "gains") {
       if (!v.IsMap()) c.fail(v, k, "expected a mapping {kp: [...], kd: [...]}");
@@ -159,7 +167,12 @@ void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, Epi
       applyParams(c, v, k, o.params);
     } else if (k == "samples") {
       const double n = number(c, v, k);
-      if (n < 1 || n > 100000 || n != std::floor(n)) c.fail(v, k, "must be an integer from 1 to 100000, got " + v.Scalar());
+      try {
+        checkRange("samples", n);
+      } catch (const std::invalid_argument& e) {
+        c.fail(v, k, std::string(e.what()).substr(std::string("samples: ").size()));
+      }
+      if (n != std::floor(n)) c.fail(v, k, "must be an integer, got " + v.Scalar());
       x.samples = static_cast<int>(n);
     } else if (k == "trace") {
       if (!v.IsScalar()) c.fail(v, k, "expected true or false");
@@ -291,6 +304,11 @@ Suite loadSuite(const std::string& path) {
     throw SuiteError(path + ": " + e.what());
   }
   if (!root.IsMap()) throw SuiteError(path + ":1: expected a mapping with `episodes`, `sweep` or `sweeps`");
+  try {
+    scenes::rejectDuplicateKeys(root, path);
+  } catch (const scenes::SceneError& e) {
+    throw SuiteError(e.what());
+  }
   Suite suite;
   suite.path = path;
   suite.name = fs::path(path).stem().string();
@@ -333,7 +351,12 @@ Suite loadSuite(const std::string& path) {
       std::string field = "episode";
       if (dynamic_cast<const meshes::FitError*>(&e)) field = o.realization.empty() || !node["realization"] ? "fit" : "realization";
       else if (dynamic_cast<const scenes::SceneError*>(&e)) field = std::string(e.what()).find("--set ") != std::string::npos ? "set" : "scene";
-      else if (dynamic_cast<const controllers::ConfigError*>(&e))
+      else if (dynamic_cast<const std::invalid_argument*>(&e)) {
+        // A range error reads "FIELD: value ... range": at the field's line when the entry has it.
+        const std::string msg = e.what();
+        const std::string named = msg.substr(0, msg.find(':'));
+        c.fail(node.IsMap() && node[named] ? node[named] : node, named, msg.substr(std::min(msg.size(), named.size() + 2)));
+      } else if (dynamic_cast<const controllers::ConfigError*>(&e))
         field = !controllers::ControllerRegistry::instance().find(o.controller) ? "controller"
                 : node["gains"]                                                 ? "gains"
                                                                                 : "params";

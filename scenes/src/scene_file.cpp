@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <yaml-cpp/yaml.h>
 
@@ -285,6 +286,22 @@ std::string scenePath(const std::string& name) {
   throw SceneError("unknown scene '" + name + "' (no such file, and not one of: " + list + ")");
 }
 
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
+  if (node.IsMap()) {
+    std::map<std::string, int> seen;
+    for (const auto& e : node) {
+      const std::string key = e.first.IsScalar() ? e.first.Scalar() : "(complex key)";
+      const int line = e.first.Mark().line + 1;
+      if (auto [it, fresh] = seen.emplace(key, line); !fresh)
+        throw SceneError(file + ":" + std::to_string(line) + ": " + key + ": duplicated key (first at line " +
+                         std::to_string(it->second) + ")");
+      rejectDuplicateKeys(e.second, file);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& e : node) rejectDuplicateKeys(e, file);
+  }
+}
+
 PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
   Reader r{path, overrides};
   YAML::Node root;
@@ -297,6 +314,7 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw SceneError(path + ":1: expected a mapping at the top level");
+  rejectDuplicateKeys(root, path);
   auto presetForm = [](YAML::Node parent) {  // compliance: NAME -> compliance: {preset: NAME}
     YAML::Node c = parent["compliance"];
     if (c.IsDefined() && c.IsScalar()) {

@@ -8,6 +8,7 @@
 
 #include "fitbench/bench/commands.h"
 #include "fitbench/bench/results_db.h"
+#include "fitbench/bench/ranges.h"
 #include "fitbench/bench/suite.h"
 
 namespace fitbench::bench {
@@ -79,6 +80,44 @@ TEST(Suite, SamplesRepeatAnEntryWithConsecutiveSeeds) {
             std::string::npos);
   EXPECT_NE(errorOf(writeSuite("bad_samples2.yaml", "sweep: {controller: pd_l, samples: 2.5}\n")).find("samples"),
             std::string::npos);
+}
+
+// Out-of-range values, duplicated keys and seeds beyond 64 bits are rejected with
+// the file, line, field, value and accepted range (the inputs of the issue that
+// found them: a huge time limit, a huge seating time, radians of tilt, a negative
+// push, a duplicated key, a seed beyond 64 bits).
+TEST(Suite, OutOfRangeValuesAreRejectedWithFileLineFieldValueAndRange) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"time_limit_s: 1e6", "r.yaml:3: time_limit_s: 1000000 s is outside the accepted range (0, 600] s"},
+      {"settle_s: 1e9", "r.yaml:3: settle_s: 1000000000 s is outside the accepted range [0, 600] s"},
+      {"misalign_rad: [3, 0]", "r.yaml:3: misalign_rad: 3 rad is outside the accepted range [-0.35, 0.35] rad"},
+      {"settle_push_N: -5", "r.yaml:3: settle_push_N: -5 N is outside the accepted range [0, 200] N"},
+      {"offset_m: [0, 1]", "r.yaml:3: offset_m: 1 m is outside the accepted range [-0.05, 0.05] m"},
+      {"budget_us: 0", "r.yaml:3: budget_us: 0 us is outside the accepted range (0, 1000000] us"},
+      {"seed: 18446744073709551616", "r.yaml:3: seed: '18446744073709551616' is not an integer"},
+      {"seed: -1", "r.yaml:3: seed: '-1' is not an integer"},
+      {"time_limit_s: 700, max_duration_s: 1e6", "r.yaml:3: max_duration_s: 1000000 s is outside"},
+  };
+  for (const auto& [entry, expected] : cases) {
+    const std::string err = errorOf(writeSuite("r.yaml", "name: r\nepisodes:\n  - {controller: pd_l, " + entry + "}\n"));
+    EXPECT_NE(err.find(expected), std::string::npos) << entry << "\n" << err;
+  }
+  // Raised explicitly, the bound admits the longer episode.
+  EXPECT_EQ(errorOf(writeSuite("r.yaml", "name: r\nepisodes:\n  - {controller: pd_l, time_limit_s: 700, "
+                                         "max_duration_s: 800}\n")),
+            "");
+  // The largest seed is read exactly.
+  const Suite big = loadSuite(writeSuite("big.yaml", "episodes:\n  - {controller: pd_l, seed: 18446744073709551615}\n"));
+  EXPECT_EQ(big.episodes[0].options.seed, 18446744073709551615ull);
+  const std::string dup = errorOf(writeSuite("dup.yaml", "sweep:\n  controller: pd_l\n  fit: H7/h6\n  controller: dwdob\n"));
+  EXPECT_NE(dup.find("dup.yaml:4: controller: duplicated key (first at line 2)"), std::string::npos) << dup;
+}
+
+// The README's table of ranges is the validator's table.
+TEST(Ranges, TheReadmeListsTheValidatorsTable) {
+  std::ifstream in(std::string(FITBENCH_DATA_DIR) + "/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(readme.find(rangesMarkdown()), std::string::npos) << "regenerate with `fitbench ranges`:\n" << rangesMarkdown();
 }
 
 TEST(Suite, SweepIsTheCartesianProductInRowMajorOrder) {

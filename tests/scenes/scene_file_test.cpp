@@ -43,6 +43,17 @@ TEST(DataDirectory, EnvironmentThenHintThenSourceTree) {
   EXPECT_EQ(dataDirectory(), FITBENCH_DATA_DIR);
 }
 
+TEST(SceneFile, ADuplicatedKeyIsRejectedWithBothLines) {
+  const std::string path = writeScene("dup_scene.yaml", "parts:\n  fit: H7/h6\n  fit: H7/g6\n");
+  try {
+    loadPegInHoleScene(path);
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("dup_scene.yaml:3: fit: duplicated key (first at line 2)"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SceneFile, ShippedSceneLoadsWithItsDefaults) {
   const PegInHoleConfig c = loadPegInHoleScene(scenePath("peg_in_hole"));
   EXPECT_EQ(c.parts.fit, "H7/h6");

@@ -29,6 +29,7 @@ struct EpisodeOptions {
   double settle_s = 0.5;               // seating phase before the controller starts (README)
   double settle_push_N = 20.0;
   double budget_us = 1000.0;           // controller-update budget: cycles over it are counted
+  double max_duration_s = 600.0;       // bound of time_limit_s and settle_s (ranges.h); not part of the key
   // Scene-key overrides (`--set`, a suite's `set:`), applied in order to the
   // scene file before it is read; part of the configuration key.
   std::vector<scenes::SceneOverride> set;

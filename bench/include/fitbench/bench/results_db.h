@@ -5,6 +5,7 @@
 // episode and never a half-written one.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -24,7 +25,7 @@ struct StoredEpisode {
   // The variant as leaderboards name it: controller[/label][ [overrides]].
   std::string variant() const;
   double diameter_mm = 0, misalign_x_rad = 0, misalign_y_rad = 0;
-  long seed = 0;
+  std::uint64_t seed = 0;  // the full 64 bits (stored as SQLite's signed INTEGER, bit for bit)
   std::string outcome, reason, trace_path, started_at, finished_at;
   bool success = false;
   std::map<std::string, double> metrics;  // EpisodeResult::metrics() names

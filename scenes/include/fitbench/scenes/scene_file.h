@@ -26,6 +26,17 @@ struct SceneOverride {
 // Parses "KEY=VALUE"; throws SceneError naming the text.
 SceneOverride parseSceneOverride(const std::string& text);
 
+}  // namespace fitbench::scenes
+namespace YAML {
+class Node;
+}
+namespace fitbench::scenes {
+
+// Throws SceneError "FILE:LINE: KEY: duplicated key (first at line N)" for the
+// first mapping, at any depth, that has a key twice (YAML forbids it; the parser
+// would keep the first silently). Scenes and suites both check with it.
+void rejectDuplicateKeys(const YAML::Node& root, const std::string& file);
+
 // Loads a peg-in-hole scene file with overrides applied in order. Throws
 // SceneError naming file, line (or the override) and key.
 PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<SceneOverride>& overrides = {});
