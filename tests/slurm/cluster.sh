@@ -36,6 +36,7 @@ for b in munged slurmctld slurmd sbatch scontrol; do
   command -v "$b" >/dev/null || { echo "cluster.sh: $b not found (Debian packages slurm-wlm, munge)" >&2; exit 2; }
 done
 
+# The loopback address: the host name need not resolve (a minimal root has no /etc/hosts).
 host=$(hostname -s)
 cpus=$(nproc)
 mkdir -p "$dir/state" "$dir/spool" "$dir/log" "$dir/munge"
@@ -46,7 +47,7 @@ chmod 400 "$dir/munge/munge.key"
 base=$(( 20000 + $(printf '%s' "$dir" | cksum | cut -d' ' -f1) % 20000 ))
 cat > "$conf" <<CONF
 ClusterName=fitbench
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$base
 SlurmdPort=$((base + 1))
 SlurmUser=root
@@ -70,7 +71,7 @@ SelectTypeParameters=CR_CPU
 MpiDefault=none
 ReturnToService=2
 SchedulerType=sched/backfill
-NodeName=$host CPUs=$cpus State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
 cat > "$dir/cgroup.conf" <<CONF
