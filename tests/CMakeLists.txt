@@ -66,3 +66,6 @@ add_test(NAME slurm_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_te
 set_tests_properties(slurm_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME nightly_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/nightly_test.sh ${CMAKE_BINARY_DIR}
                                    ${PROJECT_SOURCE_DIR})
+# Results under faults: kills, concurrent writers, full disk, bad files.
+add_test(NAME faults_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/faults_test.sh $<TARGET_FILE:fitbench>)
+set_tests_properties(faults_test PROPERTIES TIMEOUT 600)

@@ -27,6 +27,7 @@ std::atomic<bool> g_stop{false};
 extern "C" void onInterrupt(int) {
   g_stop = true;
   std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends at once (finished rows are committed)
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 std::string csvField(const std::string& s) {
@@ -38,7 +39,7 @@ std::string csvField(const std::string& s) {
 
 std::vector<StoredEpisode> load(const std::string& db_path, const std::string& suite, bool all_versions = false) {
   if (!fs::exists(db_path)) throw std::runtime_error(db_path + ": no results database (run `fitbench run` first)");
-  ResultsDb db(db_path);
+  ResultsDb db(db_path, ResultsDb::Access::kReadOnly);
   auto rows = db.rows(suite);
   return all_versions ? rows : latestPerConfiguration(rows);
 }
@@ -74,9 +75,15 @@ int run(const RunCommand& c) {
   if (o.trace_dir == "traces") o.trace_dir = "./traces";
   o.stop = &g_stop;
   o.max_episodes = c.max_episodes;
+  // SIGINT and SIGTERM stop the run gracefully: running episodes finish and are
+  // stored, none starts. A file-size limit makes writes fail with an error
+  // (reported, exit 1) instead of killing the process mid-write.
   std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  std::signal(SIGXFSZ, SIG_IGN);
   const RunSummary s = runSuite(suite, db, o);
   std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   std::fprintf(stderr, "fitbench run: %ld ran, %ld skipped (stored), %ld not started, %.1f s wall; results in %s\n",
                s.ran, s.skipped, s.not_started, s.wall_s, c.db.c_str());
   // The leaderboard of this suite's episodes as they are now stored.
@@ -285,7 +292,7 @@ int history(const std::string& db_path, const std::string& suite_arg, bool recor
   if ((record || !json_out.empty()) && suite.empty())
     throw std::invalid_argument("history: --record and --json need --suite");
   if (!fs::exists(db_path)) throw std::runtime_error(db_path + ": no results database (run `fitbench run` first)");
-  ResultsDb db(db_path);
+  ResultsDb db(db_path, record ? ResultsDb::Access::kReadWrite : ResultsDb::Access::kReadOnly);
   const auto figures = headline(latestPerConfiguration(db.rows(suite)), suite, utcNow());
   if ((record || !json_out.empty()) && figures.empty())
     throw std::runtime_error("history: no episodes of suite '" + suite + "' under code version " + codeVersion() +
@@ -393,9 +400,10 @@ int report(const std::string& db, const std::string& suite, const std::string& o
   }
   // The nightly history, when there is one: the report plots it over time.
   std::string history_csv;
-  if (!ResultsDb(db).history(suiteName(suite)).empty()) {
+  const auto hist = ResultsDb(db, ResultsDb::Access::kReadOnly).history(suiteName(suite));
+  if (!hist.empty()) {
     history_csv = out_dir + "/history.csv";
-    writeHistoryCsv(ResultsDb(db).history(suiteName(suite)), history_csv);
+    writeHistoryCsv(hist, history_csv);
   }
   const std::string script = scenes::dataDirectory() + "/tools/report.py";
   const char* py = std::getenv("FITBENCH_PYTHON");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -49,6 +50,13 @@ struct Statement {
   }
 };
 
+std::vector<std::string> columnsOfTable(sqlite3* db, const std::string& table) {
+  std::vector<std::string> cols;
+  Statement info(db, "PRAGMA table_info(" + table + ")");
+  while (sqlite3_step(info.s) == SQLITE_ROW) cols.push_back(info.col(1));
+  return cols;
+}
+
 }  // namespace
 
 double StoredEpisode::metric(const std::string& name) const {
@@ -56,18 +64,63 @@ double StoredEpisode::metric(const std::string& name) const {
   return it == metrics.end() ? 0.0 : it->second;
 }
 
-ResultsDb::ResultsDb(const std::string& path) : path_(path) {
-  const auto dir = std::filesystem::path(path).parent_path();
+ResultsDb::ResultsDb(const std::string& path, Access access) : path_(path) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (!dir.empty()) std::filesystem::create_directories(dir, ec);
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
-                      nullptr) != SQLITE_OK) {
+  // A file that is not SQLite's is never opened for writing (it stays as it is).
+  if (fs::exists(path, ec) && fs::file_size(path, ec) > 0) {
+    char magic[16] = {};
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    const bool read = f && std::fread(magic, 1, sizeof magic, f) == sizeof magic;
+    if (f) std::fclose(f);
+    if (!read || std::string(magic, 16) != std::string("SQLite format 3\0", 16))
+      throw std::runtime_error(path + ": not a SQLite database (left untouched)");
+  }
+  const bool write = access == Access::kReadWrite;
+  if (!write && !fs::exists(path, ec)) throw std::runtime_error(path + ": no such results database");
+  const auto dir = fs::path(path).parent_path();
+  if (write && !dir.empty()) fs::create_directories(dir, ec);
+  const int flags = (write ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY) | SQLITE_OPEN_FULLMUTEX;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
     throw std::runtime_error(path + ": cannot open results database: " + msg);
   }
-  sqlite3_busy_timeout(db_, 5000);
+  sqlite3_busy_timeout(db_, 30000);  // concurrent writers (shards into one file) wait for each other
+  auto fail = [&](const std::string& msg) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw std::runtime_error(path + ": " + msg);
+  };
+  if (write && sqlite3_db_readonly(db_, "main") == 1) fail("the results database is read-only: cannot store results");
+  int version = 0;
+  try {
+    Statement v(db_, "PRAGMA user_version");
+    if (sqlite3_step(v.s) == SQLITE_ROW) version = sqlite3_column_int(v.s, 0);
+  } catch (const std::exception& e) {
+    fail(std::string("not a fitbench results database (") + e.what() + ")");
+  }
+  if (!write) {
+    try {
+      if (columnsOfTable(db_, "episodes").empty()) fail("not a fitbench results database (no episodes table)");
+    } catch (const std::runtime_error&) {
+      throw;
+    }
+    return;
+  }
+  // A damaged file is refused before anything is written to it.
+  try {
+    Statement q(db_, "PRAGMA quick_check");
+    const std::string verdict = sqlite3_step(q.s) == SQLITE_ROW ? q.col(0) : "no answer";
+    if (verdict != "ok") fail("the database is corrupt (quick_check: " + verdict + "); left untouched");
+  } catch (const std::runtime_error& e) {
+    if (db_) fail(std::string("the database is corrupt (") + e.what() + "); left untouched");
+    throw;
+  }
+  if (version > kSchemaVersion)
+    fail("written by a newer fitbench (schema " + std::to_string(version) + "; this one writes " +
+         std::to_string(kSchemaVersion) + "): use that version, or a new database");
   try {
     std::string sql = "CREATE TABLE IF NOT EXISTS episodes (key TEXT PRIMARY KEY";
     for (const char* c : kTextColumns) sql += std::string(", ") + c + " TEXT";
@@ -85,6 +138,8 @@ ResultsDb::ResultsDb(const std::string& path) : path_(path) {
       if (!have.count(c)) exec(std::string("ALTER TABLE episodes ADD COLUMN ") + c + " TEXT");
     exec("CREATE TABLE IF NOT EXISTS history (recorded_at TEXT, code_version TEXT, suite TEXT, controller TEXT, "
          "metric TEXT, value REAL, PRIMARY KEY (suite, controller, code_version, metric))");
+    if (version < kSchemaVersion) exec("PRAGMA user_version = " + std::to_string(kSchemaVersion));
+    exec("PRAGMA journal_mode = WAL");
   } catch (const std::exception& e) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -145,7 +200,12 @@ void ResultsDb::store(const ResolvedEpisode& e, const EpisodeResult& r, const st
     s.real(i++, o.misalign_rad.x());
     s.real(i++, o.misalign_rad.y());
     s.integer(i++, r.success ? 1 : 0);
-    for (const auto& [k, v] : metrics) s.real(i++, v);
+    for (const auto& [k, v] : metrics) {
+      if (std::isfinite(v))
+        s.real(i++, v);
+      else
+        sqlite3_bind_null(s.s, i++);  // a fault's missing value, never NaN or Inf
+    }
     if (sqlite3_step(s.s) != SQLITE_DONE) throw std::runtime_error(path_ + ": sqlite: " + sqlite3_errmsg(db_));
     exec("COMMIT");
   } catch (...) {
@@ -157,10 +217,14 @@ void ResultsDb::store(const ResolvedEpisode& e, const EpisodeResult& r, const st
 std::vector<StoredEpisode> ResultsDb::rows(const std::string& suite) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto names = metricNames();
+  // Columns an older schema (read-only) lacks read as NULL.
+  const auto present = columnsOfTable(db_, "episodes");
+  const std::set<std::string> have(present.begin(), present.end());
+  const auto col = [&](const std::string& c) { return have.count(c) ? c : "NULL AS " + c; };
   std::string sql = "SELECT key";
-  for (const char* c : kTextColumns) sql += std::string(", ") + c;
-  sql += ", diameter_mm, seed, misalign_x_rad, misalign_y_rad, success";
-  for (const auto& m : names) sql += ", " + m;
+  for (const char* c : kTextColumns) sql += ", " + col(c);
+  for (const char* c : {"diameter_mm", "seed", "misalign_x_rad", "misalign_y_rad", "success"}) sql += ", " + col(c);
+  for (const auto& m : names) sql += ", " + col(m);
   sql += " FROM episodes";
   if (!suite.empty()) sql += " WHERE suite = ?";
   sql += " ORDER BY finished_at, key";
@@ -180,7 +244,10 @@ std::vector<StoredEpisode> ResultsDb::rows(const std::string& suite) const {
     r.misalign_x_rad = sqlite3_column_double(s.s, i++);
     r.misalign_y_rad = sqlite3_column_double(s.s, i++);
     r.success = sqlite3_column_int(s.s, i++) != 0;
-    for (const auto& m : names) r.metrics[m] = sqlite3_column_double(s.s, i++);
+    for (const auto& m : names) {
+      r.metrics[m] = sqlite3_column_type(s.s, i) == SQLITE_NULL ? NAN : sqlite3_column_double(s.s, i);
+      ++i;
+    }
     out.push_back(std::move(r));
   }
   return out;
@@ -211,6 +278,7 @@ void ResultsDb::appendHistory(const std::vector<HistoryRow>& rows) {
 
 std::vector<ResultsDb::HistoryRow> ResultsDb::history(const std::string& suite) const {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (columnsOfTable(db_, "history").empty()) return {};  // an older database, opened read-only
   Statement s(db_, std::string("SELECT recorded_at, code_version, suite, controller, metric, value FROM history") +
                        (suite.empty() ? "" : " WHERE suite = ?") + " ORDER BY recorded_at, suite, controller, metric");
   if (!suite.empty()) s.text(1, suite);
@@ -271,12 +339,7 @@ void bindValue(sqlite3_stmt* s, int i, const Value& v) {
   }
 }
 
-std::vector<std::string> columnsOf(sqlite3* db) {
-  std::vector<std::string> cols;
-  Statement info(db, "PRAGMA table_info(episodes)");
-  while (sqlite3_step(info.s) == SQLITE_ROW) cols.push_back(info.col(1));
-  return cols;
-}
+std::vector<std::string> columnsOf(sqlite3* db) { return columnsOfTable(db, "episodes"); }
 
 // Bookkeeping and timings: not results. Two runs of one configuration on two
 // machines differ here and are still the same result.

@@ -12,6 +12,7 @@ double percentile(std::vector<float> v, double p) {
 }
 
 double median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());  // NULL: missing
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
   const std::size_t m = v.size() / 2;

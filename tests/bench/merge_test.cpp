@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -170,6 +171,39 @@ TEST(Merge, AnOlderSchemaWithFewerColumnsMerges) {
   EXPECT_TRUE(r.conflicts.empty());
   EXPECT_EQ(r.added, 0);
   EXPECT_EQ(r.identical, 6);
+}
+
+// A fault's metrics are never stored as NaN or Inf: NULL in the database, NaN
+// when read back, skipped by the leaderboard's medians.
+TEST(ResultsDb, NonFiniteMetricsAreStoredAsNull) {
+  const Suite suite = sixEpisodes();
+  const auto path = tmp("nan.db").string();
+  {
+    ResultsDb db(path);
+    EpisodeResult r;
+    r.outcome = "sim_fault";
+    r.reason = "t=0.001 s: non-finite or blown-up state";
+    r.peak_force_N = NAN;
+    r.peak_torque_Nm = INFINITY;
+    r.depth_m = 0.001;
+    db.store(suite.episodes[0], r, utcNow(), utcNow());
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT typeof(peak_force_N), typeof(peak_torque_Nm), typeof(depth_m) FROM episodes",
+                               -1, &s, nullptr),
+            SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)), "null");
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(s, 1)), "null");
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(s, 2)), "real");
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  const auto rows = ResultsDb(path, ResultsDb::Access::kReadOnly).rows();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_TRUE(std::isnan(rows[0].metric("peak_force_N")));
+  EXPECT_EQ(rows[0].metric("depth_m"), 0.001);
 }
 
 }  // namespace

@@ -34,16 +34,23 @@ struct StoredEpisode {
 
 class ResultsDb {
  public:
-  // Opens (creating the file, its directory and the schema when missing).
-  // Throws std::runtime_error naming the file on failure.
-  explicit ResultsDb(const std::string& path);
+  // kReadWrite opens (creating the file, its directory and the schema when
+  // missing; upgrading an older schema; WAL journal, so several processes may
+  // write at once). kReadOnly changes nothing and reads any schema. Throws
+  // std::runtime_error naming the file when it is not a SQLite file (left
+  // untouched), not a results database, read-only (kReadWrite), or written by a
+  // newer schema (kReadWrite).
+  enum class Access { kReadWrite, kReadOnly };
+  static constexpr int kSchemaVersion = 2;  // PRAGMA user_version; 0: before versions were stored
+  explicit ResultsDb(const std::string& path, Access access = Access::kReadWrite);
   ~ResultsDb();
   ResultsDb(const ResultsDb&) = delete;
   ResultsDb& operator=(const ResultsDb&) = delete;
 
   const std::string& path() const { return path_; }
   bool has(const std::string& key) const;
-  // Inserts (or, with the same key, replaces) one row in one transaction.
+  // Inserts (or, with the same key, replaces) one row in one transaction. A metric
+  // that is not finite (a simulation fault) is stored as NULL and read back as NaN.
   void store(const ResolvedEpisode& episode, const EpisodeResult& result, const std::string& started_at,
              const std::string& finished_at, const std::string& trace_path = "");
   // Adds the rows of other results databases (each opened read-only; a column an
