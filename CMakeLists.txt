@@ -25,6 +25,17 @@ if(FITBENCH_SANITIZE)
   message(STATUS "fitbench sanitizers: ${FITBENCH_SANITIZE}")
 endif()
 
+# libFuzzer targets (tools/fuzz.sh): clang only; every target is instrumented for
+# coverage and built with ASan and UBSan, the fuzz targets link libFuzzer's main.
+option(FITBENCH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(FITBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FITBENCH_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings for the project's own code only (third-party includes are SYSTEM).
 add_library(fitbench_warnings INTERFACE)
 target_compile_options(fitbench_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -43,4 +54,7 @@ add_subdirectory(meshes)
 add_subdirectory(scenes)
 add_subdirectory(bench)
 add_subdirectory(tests)
+if(FITBENCH_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 include(FitbenchInstall)

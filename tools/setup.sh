@@ -18,7 +18,11 @@ packages=(
 )
 
 # With --tests (tools/test.sh): what the tests need besides, a single-node Slurm
-# cluster (tests/slurm/).
+# cluster (tests/slurm/). With --fuzz (tools/fuzz.sh): clang and its libFuzzer,
+# and no build here.
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 if [ "${1:-}" = "--tests" ]; then
   packages+=(slurm-wlm munge)
 fi
@@ -38,6 +42,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+[ "${1:-}" = "--fuzz" ] && exit 0
 build_dir=${FITBENCH_BUILD_DIR:-build}
 if [ ! -f "$build_dir/build.ninja" ]; then
   # shellcheck disable=SC2086  # FITBENCH_CMAKE_ARGS: extra configure options, word-split

@@ -1,0 +1,89 @@
+# The founding paper's task: a 20 mm H7/h6 peg-in-hole with the Panda.
+# Units are SI; paths are relative to this file. Every key is optional (these are
+# the defaults) and an unknown key is an error.
+robot:
+  urdf: robots/panda_ft.urdf
+  base_xyz: [0, 0, 0]              # [m] base pose in world
+  base_rpy: [0, 0, 0]              # [rad]
+  joint_friction: true             # Coulomb levels of Gaz et al. 2019 (README)
+  payload_known: true              # the controller model includes the peg
+fixture:
+  hole_xyz: [-0.216, -0.340, 0.20] # [m] centre of the hole's entry in world (paper table I: x, y)
+  hole_rpy: [0, 0, 0]              # [rad] hole axis = world z
+parts:
+  shape: round                     # round | square
+  fit: H7/h6                       # ISO 286 fit
+  nominal_mm: 20
+  realization: mid                 # max_material | mid | min_material | sampled
+  seed: 0                          # for realization: sampled
+  peg_length_m: 0.040
+  hole_depth_m: 0.025
+  peg_chamfer_m: 0.0005
+  hole_chamfer_m: 0.0005
+  block_width_m: 0.060
+  block_height_m: 0.035
+  peg_density_kg_m3: 7850          # steel
+contact:
+  friction: 0.57                   # steel on steel, dry, kinetic (README: source)
+  restitution: 0.0
+  threshold_m: 5.0e-5
+  max_contacts: 24
+  sample_spacing_around_m: 0.002
+  sample_spacing_along_m: 0.005
+start:
+  approach_m: 0.0                  # tip centre at the entry plane (the tilted rim just inside the chamfer)
+  offset_m: [0, 0]                 # lateral tip offset (world x, y)
+  misalign_rad: [0.02, 0.02]       # paper table I: w_x, w_y
+  seating: auto                    # auto | scripted | impedance (README, "Start of an episode")
+physics:
+  substeps: 1                      # per 1 ms control cycle
+  solver_iterations: 30
+  erp: 0.5
+  actuation_delay: false
+  fast_contact_rows: true          # per-link unit responses for contact rows (README); false: Bullet's set-up
+sensor:
+  sample_rate_hz: 1000
+  lowpass_cutoff_hz: 0             # 0: none
+  noise_sigma: [0, 0, 0, 0, 0, 0]  # [N, N, N, N m, N m, N m]
+  bias: [0, 0, 0, 0, 0, 0]
+  resolution: [0, 0, 0, 0, 0, 0]
+  seed: 1
+encoders:
+  counts_per_rev: 524288
+# The robot between the motor currents and the part (scenes/compliance.h;
+# docs/compliance.md gives every value's source or marks it assumed). `rigid`
+# is the rigid robot of the earlier releases; a mapping changes the preset per
+# element (`fitbench episode --set compliance.joint.stiffness_scale=0.5`).
+compliance:
+  preset: sourced
+  joint:                           # flexible joints (Spong): rotor B, gear spring K
+    enabled: true
+    # Harmonic Drive CSF/CSG catalogue, ratio 50: size 25 on joints 1-4, 14 on 5-7
+    # (size choice assumed); K3 = K2 (assumed: not in our copy of the table).
+    K1_Nm_rad: [2.5e4, 2.5e4, 2.5e4, 2.5e4, 3400, 3400, 3400]
+    K2_Nm_rad: [3.4e4, 3.4e4, 3.4e4, 3.4e4, 4700, 4700, 4700]
+    K3_Nm_rad: [3.4e4, 3.4e4, 3.4e4, 3.4e4, 4700, 4700, 4700]
+    T1_Nm: [14, 14, 14, 14, 2.0, 2.0, 2.0]
+    T2_Nm: [48, 48, 48, 48, 6.9, 6.9, 6.9]
+    stiffness_scale: 1.0
+    # Franka's reflected rotor inertias of the FR3 (Drake's franka_description
+    # README); MuJoCo Menagerie's identified armature is 0.195 / 0.074.
+    rotor_inertia_kg_m2: [0.605721456, 0.605721456, 0.462474144, 0.462474144, 0.205544064, 0.205544064, 0.205544064]
+    damping_ratio: 0.05            # of sqrt(K1 B), assumed
+    friction_side: link            # Gaz et al. identified it from link-side torques
+    encoder_side: link             # as on the Panda
+  drive:                           # current loop and bus
+    enabled: true
+    bandwidth_hz: 1000             # assumed
+    delay_cycles: 1                # assumed: applied at the next EtherCAT sync
+  sensor:                          # the F/T sensor's elastic element (reads K δ)
+    enabled: true
+    stiffness: [1.0e7, 1.0e7, 2.0e7, 1.0e4, 1.0e4, 1.5e4]  # [N/m, N m/rad], assumed
+    stiffness_scale: 1.0
+    damping_ratio: 0.02            # assumed
+  grasp:                           # finger pads holding the peg
+    enabled: true
+    stiffness: [4.0e5, 4.0e5, 4.0e5, 27, 27, 27]  # assumed: two 20x20x2 mm elastomer pads, G = 1 MPa
+    stiffness_scale: 1.0
+    damping_ratio: 0.1             # assumed
+    center_m: 0.01                 # the pads' centre below the top of the peg, assumed

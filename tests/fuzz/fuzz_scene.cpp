@@ -1,0 +1,9 @@
+// Scene files: the input as a whole scene YAML file.
+#include "fitbench/scenes/scene_file.h"
+#include "fuzz_common.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = fitbench::fuzz::file(fitbench::fuzz::text(data, size), ".yaml");
+  fitbench::fuzz::expectCleanError([&] { fitbench::scenes::loadPegInHoleScene(path); });
+  return 0;
+}

@@ -1,0 +1,10 @@
+// Suite files: the input as a whole suite YAML file (loaded and validated,
+// nothing run).
+#include "fitbench/bench/suite.h"
+#include "fuzz_common.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = fitbench::fuzz::file(fitbench::fuzz::text(data, size), ".yaml");
+  fitbench::fuzz::expectCleanError([&] { fitbench::bench::loadSuite(path); });
+  return 0;
+}
