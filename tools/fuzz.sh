@@ -20,6 +20,8 @@ if [ ! -f "$build/build.ninja" ]; then
 fi
 cmake --build "$build" --target "${targets[@]/#/fuzz_}" >&2
 mkdir -p "$build/artifacts"
+# Known third-party leaks (tests/fuzz/lsan.supp says which and why).
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for t in "${targets[@]}"; do
   mkdir -p "$build/corpus/$t"

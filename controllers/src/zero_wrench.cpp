@@ -49,7 +49,7 @@ void checkNonNegative(const Vector6& v, const std::string& field) {
 }  // namespace
 
 ZeroWrenchLaw::ZeroWrenchLaw(const ZeroWrenchConfig& c, double T)
-    : cfg_(c), dt_(T),
+    : cfg_(c),
       fdot_(checkedDifferentiator(c.fdot_cutoff_hz, T, "fdot_cutoff_hz")),
       accel_(checkedDifferentiator(c.accel_cutoff_hz, T, "accel_cutoff_hz")),
       q_filter_(checkedLowPass(c.q_cutoff_hz, T, "q_cutoff_hz")),

@@ -79,7 +79,6 @@ class ZeroWrenchLaw {
 
  private:
   ZeroWrenchConfig cfg_;
-  double dt_;
   Vector6 regulate_mask_ = Vector6::Zero();
   FirstOrderFilter<6> fdot_, accel_, q_filter_, l1_ext_, l2_ext_, l1_cmd_, l2_cmd_;
   Vector6 d_hat_ = Vector6::Zero(), xddot_ = Vector6::Zero(), F_applied_ = Vector6::Zero();
