@@ -122,6 +122,10 @@ void SoftBlock::couple(const btMultiBodyConstraintArray& others, const btMultiBo
   sor_ = sor;
   normal_of_.assign(normals.size(), kUnknown);
   friction_of_.assign(frictions.size(), kUnknown);
+  // At most one coupling per row: with the room reserved, coupling a row later
+  // (lazily, during the iterations) never moves the couplings handed out before,
+  // whose pointers the solver holds (a friction pair's two rows; found by ASan).
+  couplings_.reserve(static_cast<std::size_t>(others.size() + normals.size() + frictions.size()));
 }
 
 int SoftBlock::bodyFor(btMultiBody* mb, int vel) {
