@@ -89,7 +89,7 @@ ResultsDb::ResultsDb(const std::string& path, Access access) : path_(path) {
   }
   sqlite3_busy_timeout(db_, 30000);  // concurrent writers (shards into one file) wait for each other
   auto fail = [&](const std::string& msg) {
-    sqlite3_close(db_);
+    sqlite3_close_v2(db_);  // closes once any statement still open is finalized
     db_ = nullptr;
     throw std::runtime_error(path + ": " + msg);
   };
@@ -110,14 +110,14 @@ ResultsDb::ResultsDb(const std::string& path, Access access) : path_(path) {
     return;
   }
   // A damaged file is refused before anything is written to it.
+  std::string verdict;
   try {
-    Statement q(db_, "PRAGMA quick_check");
-    const std::string verdict = sqlite3_step(q.s) == SQLITE_ROW ? q.col(0) : "no answer";
-    if (verdict != "ok") fail("the database is corrupt (quick_check: " + verdict + "); left untouched");
+    Statement q(db_, "PRAGMA quick_check");  // finalized before the connection may be closed
+    verdict = sqlite3_step(q.s) == SQLITE_ROW ? q.col(0) : "no answer";
   } catch (const std::runtime_error& e) {
-    if (db_) fail(std::string("the database is corrupt (") + e.what() + "); left untouched");
-    throw;
+    verdict = e.what();
   }
+  if (verdict != "ok") fail("the database is corrupt (quick_check: " + verdict + "); left untouched");
   if (version > kSchemaVersion)
     fail("written by a newer fitbench (schema " + std::to_string(version) + "; this one writes " +
          std::to_string(kSchemaVersion) + "): use that version, or a new database");
@@ -147,7 +147,7 @@ ResultsDb::ResultsDb(const std::string& path, Access access) : path_(path) {
   }
 }
 
-ResultsDb::~ResultsDb() { sqlite3_close(db_); }
+ResultsDb::~ResultsDb() { sqlite3_close_v2(db_); }
 
 void ResultsDb::exec(const std::string& sql) const {
   char* err = nullptr;

@@ -55,6 +55,12 @@ struct Case {
 };
 
 TEST(RigidReference, EveryMetricIsBitIdenticalToTheRigidRobotBeforeCompliance) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
+  // The reference holds the bits of the Release build at this ISA level; the
+  // instrumented build compiles differently and moves rounding (measured: the
+  // first episode's depth in the 5th significant digit), as another ISA does.
+  GTEST_SKIP() << "bit-level reference of the Release build; not comparable under sanitizers";
+#endif
   const Reference ref = load();
   const Case cases[] = {{"peg_pd_l", "peg_in_hole", "pd_l", 10, -1, 0.5},
                         {"peg_dwdob", "peg_in_hole", "dwdob", 10, -1, 0.5},
