@@ -51,6 +51,13 @@ std::string suiteName(const std::string& name_or_path) {
 }  // namespace
 
 int run(const RunCommand& c) {
+  // SIGINT and SIGTERM stop the run gracefully: running episodes finish and are
+  // stored, none starts (also when they arrive while the suite is loading). A
+  // file-size limit makes writes fail with an error (reported, exit 1) instead of
+  // killing the process mid-write.
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  std::signal(SIGXFSZ, SIG_IGN);
   const std::string path = c.suite.empty() ? defaultSuitePath() : suitePath(c.suite);
   // Everything is validated before the database is even opened.
   Suite suite = loadSuite(path);
@@ -75,12 +82,6 @@ int run(const RunCommand& c) {
   if (o.trace_dir == "traces") o.trace_dir = "./traces";
   o.stop = &g_stop;
   o.max_episodes = c.max_episodes;
-  // SIGINT and SIGTERM stop the run gracefully: running episodes finish and are
-  // stored, none starts. A file-size limit makes writes fail with an error
-  // (reported, exit 1) instead of killing the process mid-write.
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
-  std::signal(SIGXFSZ, SIG_IGN);
   const RunSummary s = runSuite(suite, db, o);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);

@@ -48,7 +48,11 @@ for sig in KILL TERM; do
     wait "$pid"
     rc=$?
     set -e
-    if [ "$sig" = TERM ] && [ "$rc" -ne 0 ] && [ "$rc" -ne 130 ]; then fail "SIGTERM: exit $rc (expected 130, or 0 if it had finished)"; fi
+    # 130: stopped gracefully; 0: it had finished; 143: the signal came before the
+    # process installed its handler (start-up: nothing written yet).
+    if [ "$sig" = TERM ] && [ "$rc" -ne 0 ] && [ "$rc" -ne 130 ] && [ "$rc" -ne 143 ]; then
+      fail "SIGTERM: exit $rc (expected 130, 0 if it had finished, or 143 before start-up ended)"
+    fi
     n=$(check_db "$db" -1) || fail "after SIG$sig (round $round): the database is damaged or holds a duplicate"
     echo "faults_test: SIG$sig round $round: $n of $total episodes stored, database intact"
   done
