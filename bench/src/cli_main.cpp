@@ -1,7 +1,6 @@
 // fitbench's command line (fitbench/bench/main.h). Exit codes: 0 success, 1
 // runtime failure, 2 usage error (bad option, file or value).
 #include <CLI/CLI.hpp>
-#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -39,14 +38,22 @@ struct UsageError : std::runtime_error {
 std::string defaultUrdf() { return scenes::dataDirectory() + "/scenes/robots/panda_ft.urdf"; }
 
 // A seed, the full 64 bits exactly (CLI11's integer parse wraps negatives and overflows).
-std::uint64_t parseSeed(const std::string& t) {
-  errno = 0;
-  char* end = nullptr;
-  const bool digits = !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
-  const unsigned long long v = digits ? std::strtoull(t.c_str(), &end, 10) : 0;
-  if (!digits || errno == ERANGE || *end != '\0')
-    throw UsageError("--seed '" + t + "': expected an integer in [0, 18446744073709551615]");
+std::uint64_t seedOption(const std::string& t) {
+  std::uint64_t v = 0;
+  if (!bench::parseSeed(t, v)) throw UsageError("--seed '" + t + "': expected an integer in [0, 18446744073709551615]");
   return v;
+}
+
+// Runs a command whose bad input is a std::invalid_argument or a SuiteError: a usage error (exit 2).
+template <class F>
+int asUsage(F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  } catch (const bench::SuiteError& e) {
+    throw UsageError(e.what());
+  }
 }
 
 // "key=v1,v2,..." or "key=text" into Params.
@@ -465,22 +472,8 @@ int main(int argc, char** argv) {
                   scenes::dataDirectory().c_str());
       return 0;
     }
-    if (*slm) {
-      try {
-        return cli::slurm(sc);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-      } catch (const bench::SuiteError& e) {
-        throw UsageError(e.what());
-      }
-    }
-    if (*mrg) {
-      try {
-        return cli::merge(merge_out, merge_in);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-      }
-    }
+    if (*slm) return asUsage([&] { return cli::slurm(sc); });
+    if (*mrg) return asUsage([&] { return cli::merge(merge_out, merge_in); });
     if (*run) {
       if (!shard.empty()) {
         const auto slash = shard.find('/');
@@ -502,18 +495,12 @@ int main(int argc, char** argv) {
     if (*board) return board_by == "clearance" ? cli::clearanceLeaderboard(db, suite_filter, board_bins)
                                                : cli::leaderboard(db, suite_filter);
     if (*lat) return cli::latency(db, suite_filter);
-    if (*hist) {
-      try {
-        return cli::history(db, suite_filter, hist_record, hist_json, hist_csv);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-      }
-    }
+    if (*hist) return asUsage([&] { return cli::history(db, suite_filter, hist_record, hist_json, hist_csv); });
     if (*exp) return cli::exportResults(db, suite_filter, format, all_versions);
     if (*rep) return cli::report(db, suite_filter, report_out);
     if (*fit) return printFit(designation, nominal_mm, fit_json);
     if (*episode) {
-      ep.seed = parseSeed(ep_seed);
+      ep.seed = seedOption(ep_seed);
       ep.params = parseParams(ep_params);
       for (const auto& item : ep_set) {
         try {
@@ -525,7 +512,7 @@ int main(int argc, char** argv) {
       return runEpisodeCommand(ep, ep_misalign, ep_offset, ep_json);
     }
     if (*mesh) {
-      mesh_spec.seed = parseSeed(mesh_seed);
+      mesh_spec.seed = seedOption(mesh_seed);
       try {
         mesh_spec.shape = meshes::parsePairShape(mesh_shape);
         mesh_spec.realization = meshes::parseRealization(mesh_realization);

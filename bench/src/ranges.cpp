@@ -1,6 +1,8 @@
 #include "fitbench/bench/ranges.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <stdexcept>
 
@@ -48,6 +50,16 @@ void checkRange(const std::string& field, double value, double hi_override) {
   if (!ok)
     throw std::invalid_argument(field + ": " + text(value) + (*r.unit ? " " : "") + r.unit +
                                 " is outside the accepted range " + interval(r, hi) + " (" + r.why + ")");
+}
+
+bool parseSeed(const std::string& t, std::uint64_t& seed) {
+  if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos) return false;
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(t.c_str(), &end, 10);
+  if (errno == ERANGE || *end != '\0') return false;
+  seed = v;
+  return true;
 }
 
 std::string rangesMarkdown() {

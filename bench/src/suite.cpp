@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstdint>
@@ -133,16 +132,8 @@ void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, Epi
     else if (k == "diameter_mm") {
       o.diameter_mm = number(c, v, k);  // ranges: checked by resolveEpisode (ranges.h)
     } else if (k == "seed") {
-      // Read as text: a double would round seeds beyond 2^53 and wrap beyond 2^64.
       const std::string t = v.IsScalar() ? v.Scalar() : "";
-      errno = 0;
-      char* end = nullptr;
-      const unsigned long long s = t.empty() || t.find_first_not_of("0123456789") != std::string::npos
-                                       ? 0
-                                       : std::strtoull(t.c_str(), &end, 10);
-      if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE || *end != '\0')
-        c.fail(v, k, "'" + t + "' is not an integer in [0, 18446744073709551615]");
-      o.seed = static_cast<std::uint64_t>(s);
+      if (!parseSeed(t, o.seed)) c.fail(v, k, "'" + t + "' is not an integer in [0, 18446744073709551615]");
     } else if (k == "max_duration_s") {
       o.max_duration_s = number(c, v, k);
     } else if (k == "misalign_rad") {

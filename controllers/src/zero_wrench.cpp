@@ -19,12 +19,6 @@ AxisRole parseAxisRole(const std::string& text, const std::string& field) {
 
 namespace {
 
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", x);
-  return b;
-}
-
 FirstOrderCoefficients checkedLowPass(double hz, double T, const std::string& field) {
   try {
     checkCutoff(hz, T, field);
@@ -67,7 +61,7 @@ ZeroWrenchLaw::ZeroWrenchLaw(const ZeroWrenchConfig& c, double T)
   if (!c.feed.allFinite()) throw ConfigError("controller parameter 'feed': values must be finite");
   for (const auto& [value, field] : {std::pair{c.pd_sign, "pd_sign"}, std::pair{c.observer_sign, "observer_sign"}})
     if (value != 1.0 && value != -1.0)
-      throw ConfigError(std::string("controller parameter '") + field + "': must be +1 or -1, got " + num(value));
+      throw ConfigError(std::string("controller parameter '") + field + "': must be +1 or -1, got " + numberText(value));
   for (int i = 0; i < 6; ++i) regulate_mask_(i) = c.roles[i] == AxisRole::kRegulate ? 1.0 : 0.0;
   reset(Vector6::Zero(), Vector6::Zero());
 }
@@ -207,7 +201,7 @@ ZeroWrenchConfig configFrom(const Params& p, ZeroWrenchConfig c) {
   if (p.has("wrench_sign")) {
     c.pd_sign = c.observer_sign = p.scalar("wrench_sign", 1.0);
     if (c.pd_sign != 1.0 && c.pd_sign != -1.0)
-      throw ConfigError("controller parameter 'wrench_sign': must be +1 or -1, got " + num(c.pd_sign));
+      throw ConfigError("controller parameter 'wrench_sign': must be +1 or -1, got " + numberText(c.pd_sign));
   }
   c.pd_sign = p.scalar("pd_sign", c.pd_sign);
   c.observer_sign = p.scalar("observer_sign", c.observer_sign);
@@ -216,15 +210,8 @@ ZeroWrenchConfig configFrom(const Params& p, ZeroWrenchConfig c) {
 }
 
 std::vector<ParamInfo> paramInfos(const ZeroWrenchConfig& c) {
-  auto v6 = [](const Vector6& v) {
-    std::string s;
-    for (int i = 0; i < 6; ++i) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%s%g", i ? "," : "", v(i));
-      s += b;
-    }
-    return s;
-  };
+  const auto v6 = axisText;
+  const auto num = numberText;
   return {
       {"roles", "regulate,regulate,feed,regulate,regulate,hold", "role of each task axis Fx,Fy,Fz,Tx,Ty,Tz"},
       {"kp", v6(c.kp), "K_P [-]: 6 values or one per regulated axis"},

@@ -12,6 +12,7 @@
 
 #include "fitbench/bench/results_db.h"
 #include "fitbench/bench/runner.h"
+#include "bench_support.h"
 #include "fitbench/bench/suite.h"
 
 namespace fitbench::bench {
@@ -19,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tmp(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "fitbench_merge_test";
-  fs::create_directories(dir);
-  fs::remove(dir / name);
-  return dir / name;
-}
+fs::path tmp(const std::string& name) { return testing::freshTempPath("fitbench_merge_test", name); }
 
 Suite sixEpisodes() {
   const fs::path p = tmp("six.yaml");
@@ -33,12 +29,7 @@ Suite sixEpisodes() {
   return loadSuite(p.string());
 }
 
-RunOptions quiet() {
-  RunOptions o;
-  o.progress = false;
-  o.jobs = 2;
-  return o;
-}
+RunOptions quiet() { return testing::quietRun(); }
 
 void sql(const std::string& path, const std::string& statement) {
   sqlite3* db = nullptr;

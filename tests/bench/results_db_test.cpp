@@ -15,18 +15,14 @@
 #include "fitbench/bench/leaderboard.h"
 #include "fitbench/bench/results_db.h"
 #include "fitbench/bench/runner.h"
+#include "bench_support.h"
 
 namespace fitbench::bench {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tmp(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "fitbench_db_test";
-  fs::create_directories(dir);
-  fs::remove(dir / name);
-  return dir / name;
-}
+fs::path tmp(const std::string& name) { return testing::freshTempPath("fitbench_db_test", name); }
 
 // Four short episodes (two controllers x two misalignments).
 Suite shortSuite() {
@@ -36,12 +32,7 @@ Suite shortSuite() {
   return loadSuite(p.string());
 }
 
-RunOptions quiet() {
-  RunOptions o;
-  o.progress = false;
-  o.jobs = 2;
-  return o;
-}
+RunOptions quiet() { return testing::quietRun(); }
 
 TEST(ResultsDb, InterruptedRunKeepsFinishedEpisodesAndResumesWithoutDuplicates) {
   const Suite suite = shortSuite();

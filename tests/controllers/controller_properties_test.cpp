@@ -8,7 +8,7 @@
 #include <new>
 
 #include "fitbench/controllers/controller.h"
-#include "test_support.h"
+#include "controller_support.h"
 
 // Counting global allocation functions (this test binary only). GCC flags the
 // replaced pair malloc/free as mismatched once inlined into the standard library's
@@ -43,20 +43,8 @@ void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::fre
 namespace fitbench::controllers {
 namespace {
 
-std::shared_ptr<const RobotModel> model() {
-  static auto m = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(testing::pandaUrdf()));
-  return m;
-}
-
-// A deterministic, varied input sequence around a nominal configuration.
-ControllerInput inputAt(int k) {
-  ControllerInput in;
-  in.t_s = k * 1e-3;
-  in.q_rad << 0, -0.3, 0, -2.2, 0, 2.0, M_PI / 4;
-  for (int i = 0; i < 7; ++i) in.q_rad(i) += 0.05 * std::sin(0.002 * k * (i + 1));
-  for (int i = 0; i < 6; ++i) in.F_ext_S(i) = (i < 3 ? 2.0 : 0.1) * std::sin(0.01 * k + i);
-  return in;
-}
+std::shared_ptr<const RobotModel> model() { return testing::pandaModel(); }
+ControllerInput inputAt(int k) { return testing::variedInput(k); }
 
 // The counter itself must see an allocation, or a zero below proves nothing.
 TEST(AllocationCounter, SeesAnAllocation) {

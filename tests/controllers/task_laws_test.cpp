@@ -12,7 +12,7 @@
 #include "fitbench/controllers/spiral_search.h"
 #include "fitbench/controllers/zero_wrench.h"
 #include "task_plant.h"
-#include "test_support.h"
+#include "controller_support.h"
 
 namespace fitbench::controllers {
 namespace {
@@ -302,19 +302,8 @@ TEST(Tdpc, FeedIsOutsideTheObservedNetwork) {
 
 // On the robot model: tdpc with the damper off is its inner law, bit for bit;
 // its inner law's parameters pass through and are checked.
-std::shared_ptr<const RobotModel> model() {
-  static auto m = std::make_shared<const RobotModel>(RobotModel::fromUrdfFile(testing::pandaUrdf()));
-  return m;
-}
-
-ControllerInput inputAt(int k) {
-  ControllerInput in;
-  in.t_s = k * 1e-3;
-  in.q_rad << 0, -0.3, 0, -2.2, 0, 2.0, M_PI / 4;
-  for (int i = 0; i < 7; ++i) in.q_rad(i) += 0.05 * std::sin(0.002 * k * (i + 1));
-  for (int i = 0; i < 6; ++i) in.F_ext_S(i) = (i < 3 ? 2.0 : 0.1) * std::sin(0.01 * k + i);
-  return in;
-}
+std::shared_ptr<const RobotModel> model() { return testing::pandaModel(); }
+ControllerInput inputAt(int k) { return testing::variedInput(k); }
 
 TEST(Tdpc, ObserverOnlyIsItsInnerLawOnTheArm) {
   for (const char* inner : {"impedance", "pd_l", "hybrid"}) {

@@ -4,6 +4,7 @@
 // naming the field, the value and the range.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,5 +28,9 @@ const Range& rangeOf(const std::string& field);  // throws std::logic_error for 
 // bound (the durations' max_duration_s).
 void checkRange(const std::string& field, double value, double hi_override = 0);
 std::string rangesMarkdown();
+
+// A seed as text: decimal digits only, 0 to 2^64 − 1, read exactly (a double
+// would round beyond 2^53). False for anything else.
+bool parseSeed(const std::string& text, std::uint64_t& seed);
 
 }  // namespace fitbench::bench
