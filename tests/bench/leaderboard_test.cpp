@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "fitbench/bench/leaderboard.h"
+#include "temp_support.h"
 
 namespace fitbench::bench {
 namespace {
@@ -109,7 +110,7 @@ TEST(Baseline, SameRunPassesAndEachRegressionIsCaught) {
   std::vector<StoredEpisode> rows;
   for (int i = 0; i < 10; ++i) rows.push_back(episode("dwdob", i < 8, 20, 1, 2, 10));
   const auto board = leaderboard(rows);
-  const auto path = (std::filesystem::temp_directory_path() / "fitbench_baseline_test.json").string();
+  const auto path = testing::freshTempPath("baseline.json").string();
   std::ofstream(path) << baselineJson(board);
   Comparison c = compareWithBaseline(board, path);
   EXPECT_FALSE(c.regressed) << c.summary;

@@ -14,13 +14,14 @@
 #include "fitbench/bench/runner.h"
 #include "bench_support.h"
 #include "fitbench/bench/suite.h"
+#include "temp_support.h"
 
 namespace fitbench::bench {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tmp(const std::string& name) { return testing::freshTempPath("fitbench_merge_test", name); }
+fs::path tmp(const std::string& name) { return testing::freshTempPath(name); }
 
 Suite sixEpisodes() {
   const fs::path p = tmp("six.yaml");

@@ -16,13 +16,14 @@
 #include "fitbench/bench/results_db.h"
 #include "fitbench/bench/runner.h"
 #include "bench_support.h"
+#include "temp_support.h"
 
 namespace fitbench::bench {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tmp(const std::string& name) { return testing::freshTempPath("fitbench_db_test", name); }
+fs::path tmp(const std::string& name) { return testing::freshTempPath(name); }
 
 // Four short episodes (two controllers x two misalignments).
 Suite shortSuite() {
@@ -193,8 +194,7 @@ TEST(Report, WritesMarkdownAndSelfContainedHtmlWithThePapersFigures) {
     runSuite(suite, db, o);
     for (const auto& r : db.rows()) EXPECT_TRUE(fs::exists(r.trace_path)) << r.trace_path;
   }
-  const fs::path out = fs::temp_directory_path() / "fitbench_db_test" / "report";
-  fs::remove_all(out);
+  const fs::path out = tmp("report");
   ASSERT_EQ(cli::report(db_path, "traced", out.string()), 0);
   for (const char* f : {"report.md", "report.html", "episodes.csv", "exp1_wrench_depth.png", "exp1_passivity.png",
                         "exp2_dwdob.png"})
@@ -226,8 +226,7 @@ TEST(Report, PlotsSuccessAgainstClearanceAndTheHistory) {
   ASSERT_EQ(cli::history(db_path, "sampled", true, "", ""), 0);
   const std::string printed = ::testing::internal::GetCapturedStdout();
   EXPECT_NE(printed.find("| impedance | success_rate |"), std::string::npos) << printed;
-  const fs::path out = fs::temp_directory_path() / "fitbench_db_test" / "sampled_report";
-  fs::remove_all(out);
+  const fs::path out = tmp("sampled_report");
   ::testing::internal::CaptureStdout();
   ASSERT_EQ(cli::report(db_path, "sampled", out.string()), 0);
   ::testing::internal::GetCapturedStdout();

@@ -10,6 +10,7 @@
 #include "fitbench/bench/results_db.h"
 #include "fitbench/bench/ranges.h"
 #include "fitbench/bench/suite.h"
+#include "temp_support.h"
 
 namespace fitbench::bench {
 namespace {
@@ -17,9 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string writeSuite(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "fitbench_suite_test";
-  fs::create_directories(dir);
-  const std::string path = (dir / name).string();
+  const std::string path = testing::freshTempPath(name).string();
   std::ofstream(path) << text;
   return path;
 }
@@ -219,8 +218,7 @@ TEST(Suite, ErrorsNameFileLineAndField) {
 }
 
 TEST(Suite, ARejectedSuiteLeavesTheDatabaseExactlyAsItWas) {
-  const fs::path db = fs::temp_directory_path() / "fitbench_suite_test" / "untouched.db";
-  fs::remove(db);
+  const fs::path db = testing::freshTempPath("untouched.db");
   cli::RunCommand good;
   good.suite = writeSuite("good.yaml", "defaults: {time_limit_s: 0.02, settle_s: 0.02}\nepisodes: [{controller: pd_l}]\n");
   good.db = db.string();

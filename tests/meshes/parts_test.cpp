@@ -11,6 +11,7 @@
 
 #include "fitbench/meshes/mesh_io.h"
 #include "fitbench/meshes/part.h"
+#include "temp_support.h"
 
 namespace fitbench::meshes {
 namespace {
@@ -191,8 +192,7 @@ TEST(Parts, TessellationErrorIsBelowOneMicrometre) {
 TEST(MeshIo, ExportedMeshesLoadBack) {
   const PartPair pp = pair(PairShape::kRound, "H7/h6");
   const TriangleMesh m = pp.peg->mesh();
-  const auto dir = std::filesystem::temp_directory_path() / "fitbench_mesh_io_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = testing::testTempDir();
   for (const auto& [format, ext] : {std::pair{"stlb", ".stl"}, std::pair{"obj", ".obj"}, std::pair{"glb2", ".glb"}}) {
     const std::string path = (dir / (std::string("peg") + ext)).string();
     exportMesh(m, path, format);

@@ -10,6 +10,7 @@
 
 #include "fitbench/meshes/mesh_io.h"
 #include "fitbench/meshes/thread.h"
+#include "temp_support.h"
 
 namespace fitbench::meshes {
 namespace {
@@ -94,7 +95,7 @@ TEST(Thread, SignedDistanceMatchesItsMesh) {
 
 TEST(Thread, ScrewMeshLoadsBackWatertight) {
   const ThreadedPair tp = makeThreadedPair("M6");
-  const auto path = (std::filesystem::temp_directory_path() / "fitbench_thread_test_screw.stl").string();
+  const auto path = testing::freshTempPath("screw.stl").string();
   exportMesh(tp.screw->mesh(), path, "stlb");
   const TriangleMesh back = importMesh(path);
   EXPECT_TRUE(back.isWatertight());

@@ -8,14 +8,13 @@
 
 #include "fitbench/bench/episode.h"
 #include "fitbench/scenes/scene_file.h"
+#include "temp_support.h"
 
 namespace fitbench::scenes {
 namespace {
 
 std::string writeScene(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "fitbench_scene_test";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
+  const auto path = testing::freshTempPath(name);
   std::ofstream(path) << text;
   return path.string();
 }
@@ -24,10 +23,10 @@ std::string writeScene(const std::string& name, const std::string& text) {
 // (only if it holds data), and in the build tree the source tree.
 TEST(DataDirectory, EnvironmentThenHintThenSourceTree) {
   namespace fs = std::filesystem;
-  const fs::path d = fs::temp_directory_path() / "fitbench_data_dir_test";
+  const fs::path d = testing::testTempDir() / "data";
   fs::create_directories(d / "scenes");
   fs::create_directories(d / "bench" / "suites");
-  const fs::path empty = fs::temp_directory_path() / "fitbench_data_dir_test_empty";
+  const fs::path empty = testing::testTempDir() / "empty";
   fs::create_directories(empty);
   ::unsetenv("FITBENCH_DATA_DIR");
   EXPECT_EQ(dataDirectory(), FITBENCH_DATA_DIR);
