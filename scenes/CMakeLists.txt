@@ -13,6 +13,8 @@ add_library(fitbench_scenes
   src/ik.cpp
   src/peg_in_hole.cpp
   src/scene_file.cpp
+  src/scene_ranges.cpp
+  src/yaml_reader.cpp
   src/threading_monitor.cpp
   src/latch.cpp)
 add_library(fitbench::scenes ALIAS fitbench_scenes)

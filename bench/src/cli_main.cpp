@@ -31,8 +31,9 @@ namespace {
 
 using namespace fitbench;
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// A bad option of the command line itself.
+struct UsageError : InputError {
+  using InputError::InputError;
 };
 
 std::string defaultUrdf() { return scenes::dataDirectory() + "/scenes/robots/panda_ft.urdf"; }
@@ -42,18 +43,6 @@ std::uint64_t seedOption(const std::string& t) {
   std::uint64_t v = 0;
   if (!bench::parseSeed(t, v)) throw UsageError("--seed '" + t + "': expected an integer in [0, 18446744073709551615]");
   return v;
-}
-
-// Runs a command whose bad input is a std::invalid_argument or a SuiteError: a usage error (exit 2).
-template <class F>
-int asUsage(F&& f) {
-  try {
-    return f();
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  } catch (const bench::SuiteError& e) {
-    throw UsageError(e.what());
-  }
 }
 
 // "key=v1,v2,..." or "key=text" into Params.
@@ -90,13 +79,8 @@ int runDemo(const std::string& controller_name, const controllers::Params& param
   cfg.arm.friction.enabled = friction;
   cfg.loop.substeps = substeps;
   scenes::Simulation sim(cfg);
-  std::unique_ptr<controllers::Controller> ctrl;
-  try {
-    ctrl = controllers::ControllerRegistry::instance().create(controller_name, params, sim.controllerModel(),
-                                                              cfg.loop.period_s);
-  } catch (const controllers::ConfigError& e) {
-    throw UsageError(e.what());
-  }
+  const std::unique_ptr<controllers::Controller> ctrl =
+      controllers::ControllerRegistry::instance().create(controller_name, params, sim.controllerModel(), cfg.loop.period_s);
   const Eigen::Isometry3d X0 = sim.arm().linkPose(cfg.arm.tool_link);
   const Eigen::Vector3d p0 = X0.translation();
   sim.start(*ctrl);
@@ -128,12 +112,7 @@ std::string num(double x) {
 }
 
 int printFit(const std::string& designation, double nominal_mm, bool json) {
-  meshes::Fit f;
-  try {
-    f = meshes::evaluateFit(designation, nominal_mm);
-  } catch (const meshes::FitError& e) {
-    throw UsageError(e.what());
-  }
+  const meshes::Fit f = meshes::evaluateFit(designation, nominal_mm);
   if (json) {
     std::printf(
         "{\"designation\": \"%s\", \"nominal_mm\": %s, \"hole_um\": {\"lower\": %s, \"upper\": %s}, "
@@ -257,18 +236,7 @@ int runEpisodeCommand(bench::EpisodeOptions opt, const std::string& misalign, co
     opt.has_offset = true;
     opt.offset_m = pair(offset, "--offset-m");
   }
-  bench::EpisodeResult r;
-  try {
-    r = bench::runEpisode(opt);
-  } catch (const scenes::SceneError& e) {
-    throw UsageError(e.what());
-  } catch (const controllers::ConfigError& e) {
-    throw UsageError(e.what());
-  } catch (const meshes::FitError& e) {
-    throw UsageError(e.what());
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  const bench::EpisodeResult r = bench::runEpisode(opt);
   if (json) {
     std::printf("%s\n", r.toJson().c_str());
     return 0;
@@ -472,8 +440,8 @@ int main(int argc, char** argv) {
                   scenes::dataDirectory().c_str());
       return 0;
     }
-    if (*slm) return asUsage([&] { return cli::slurm(sc); });
-    if (*mrg) return asUsage([&] { return cli::merge(merge_out, merge_in); });
+    if (*slm) return cli::slurm(sc);
+    if (*mrg) return cli::merge(merge_out, merge_in);
     if (*run) {
       if (!shard.empty()) {
         const auto slash = shard.find('/');
@@ -486,42 +454,28 @@ int main(int argc, char** argv) {
         rc.shard_k = static_cast<int>(k);
         rc.shard_n = static_cast<int>(n);
       }
-      try {
-        return cli::run(rc);
-      } catch (const bench::SuiteError& e) {
-        throw UsageError(e.what());
-      }
+      return cli::run(rc);
     }
     if (*board) return board_by == "clearance" ? cli::clearanceLeaderboard(db, suite_filter, board_bins)
                                                : cli::leaderboard(db, suite_filter);
     if (*lat) return cli::latency(db, suite_filter);
-    if (*hist) return asUsage([&] { return cli::history(db, suite_filter, hist_record, hist_json, hist_csv); });
+    if (*hist) return cli::history(db, suite_filter, hist_record, hist_json, hist_csv);
     if (*exp) return cli::exportResults(db, suite_filter, format, all_versions);
     if (*rep) return cli::report(db, suite_filter, report_out);
     if (*fit) return printFit(designation, nominal_mm, fit_json);
     if (*episode) {
       ep.seed = seedOption(ep_seed);
       ep.params = parseParams(ep_params);
-      for (const auto& item : ep_set) {
-        try {
-          ep.set.push_back(scenes::parseSceneOverride(item));
-        } catch (const scenes::SceneError& e) {
-          throw UsageError(e.what());
-        }
-      }
+      for (const auto& item : ep_set) ep.set.push_back(scenes::parseSceneOverride(item));
       return runEpisodeCommand(ep, ep_misalign, ep_offset, ep_json);
     }
     if (*mesh) {
       mesh_spec.seed = seedOption(mesh_seed);
-      try {
-        mesh_spec.shape = meshes::parsePairShape(mesh_shape);
-        mesh_spec.realization = meshes::parseRealization(mesh_realization);
-      } catch (const meshes::FitError& e) {
-        throw UsageError(e.what());
-      }
+      mesh_spec.shape = meshes::parsePairShape(mesh_shape);
+      mesh_spec.realization = meshes::parseRealization(mesh_realization);
       return writeMeshes(mesh_out, mesh_spec, mesh_formats, mesh_thread, mesh_connector);
     }
-  } catch (const UsageError& e) {
+  } catch (const InputError& e) {  // a usage error, or any module's bad-input error (common/input_error.h)
     std::fprintf(stderr, "fitbench: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

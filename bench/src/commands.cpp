@@ -142,8 +142,8 @@ std::string sbatchJobId(const std::string& parsable) {
 }  // namespace
 
 int slurm(const SlurmCommand& c) {
-  if (c.shards < 1) throw std::invalid_argument("slurm: --shards must be >= 1");
-  if (c.cpus_per_task < 1) throw std::invalid_argument("slurm: --cpus-per-task must be >= 1");
+  if (c.shards < 1) throw InputError("slurm: --shards must be >= 1");
+  if (c.cpus_per_task < 1) throw InputError("slurm: --cpus-per-task must be >= 1");
   if (!c.time.empty()) {
     std::size_t i = 0;
     const std::string& t = c.time;
@@ -153,11 +153,11 @@ int slurm(const SlurmCommand& c) {
       return true;
     };
     if (const auto dash = t.find('-'); dash != std::string::npos) {
-      if (dash == 0 || !digits(dash) || t[i++] != '-') throw std::invalid_argument("slurm: --time '" + t + "': expected [D-]HH:MM:SS");
+      if (dash == 0 || !digits(dash) || t[i++] != '-') throw InputError("slurm: --time '" + t + "': expected [D-]HH:MM:SS");
     }
     if (!(digits(2) && i < t.size() && t[i++] == ':' && digits(2) && i < t.size() && t[i++] == ':' && digits(2) &&
           i == t.size()))
-      throw std::invalid_argument("slurm: --time '" + t + "': expected [D-]HH:MM:SS");
+      throw InputError("slurm: --time '" + t + "': expected [D-]HH:MM:SS");
   }
   const std::string suite_path = fs::absolute(c.suite.empty() ? defaultSuitePath() : suitePath(c.suite)).string();
   const Suite suite = loadSuite(suite_path);  // validated before anything is written
@@ -220,9 +220,9 @@ int slurm(const SlurmCommand& c) {
 }
 
 int merge(const std::string& out, const std::vector<std::string>& inputs) {
-  if (inputs.empty()) throw std::invalid_argument("merge: no input database");
+  if (inputs.empty()) throw InputError("merge: no input database");
   for (const auto& in : inputs)
-    if (!fs::exists(in)) throw std::invalid_argument("merge: " + in + ": no such results database");
+    if (!fs::exists(in)) throw InputError("merge: " + in + ": no such results database");
   ResultsDb db(out);
   const long before = db.count();
   const auto r = db.merge(inputs);
@@ -291,7 +291,7 @@ int history(const std::string& db_path, const std::string& suite_arg, bool recor
             const std::string& csv_out) {
   const std::string suite = suiteName(suite_arg);
   if ((record || !json_out.empty()) && suite.empty())
-    throw std::invalid_argument("history: --record and --json need --suite");
+    throw InputError("history: --record and --json need --suite");
   if (!fs::exists(db_path)) throw std::runtime_error(db_path + ": no results database (run `fitbench run` first)");
   ResultsDb db(db_path, record ? ResultsDb::Access::kReadWrite : ResultsDb::Access::kReadOnly);
   const auto figures = headline(latestPerConfiguration(db.rows(suite)), suite, utcNow());
@@ -382,7 +382,7 @@ int exportResults(const std::string& db, const std::string& suite, const std::st
     std::fprintf(out, "\n]\n");
     return 0;
   }
-  throw std::invalid_argument("--format must be csv or json, got '" + format + "'");
+  throw InputError("--format must be csv or json, got '" + format + "'");
 }
 
 int report(const std::string& db, const std::string& suite, const std::string& out_dir) {

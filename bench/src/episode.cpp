@@ -216,7 +216,7 @@ EpisodeResult runEpisode(const EpisodeOptions& in) {
   std::ofstream trace;
   if (!opt.trace_csv.empty()) {
     trace.open(opt.trace_csv);
-    if (!trace) throw std::invalid_argument(opt.trace_csv + ": cannot write trace file");
+    if (!trace) throw std::runtime_error(opt.trace_csv + ": cannot write trace file");
     trace << "t_s,depth_m,lateral_m,tilt_rad,Fx_N,Fy_N,Fz_N,Tx_Nm,Ty_Nm,Tz_Nm,contacts,penetration_m,"
              "d_hat_Fx,d_hat_Fy,d_hat_Tx,d_hat_Ty,E_port_J,rho_J,latency_us,twist_rad,spindle_rate_rad_s,"
              "drive_torque_Nm,latch_deflection_m\n";

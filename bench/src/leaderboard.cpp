@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "fitbench/common/input_error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -106,7 +108,7 @@ std::string leaderboardMarkdown(const std::vector<BoardRow>& rows) {
 }
 
 std::vector<ClearanceRow> clearanceBoard(const std::vector<StoredEpisode>& rows, int bins) {
-  if (bins < 1) throw std::invalid_argument("--bins must be >= 1");
+  if (bins < 1) throw InputError("--bins must be >= 1");
   // Per scene and size: the clearance range, then per variant the bin counts.
   std::map<std::pair<std::string, double>, std::pair<double, double>> range;
   for (const auto& r : rows) {

@@ -29,11 +29,24 @@ Outcome OutcomeClassifier::step(const CycleSample& s) {
   if (outcome_ != Outcome::kRunning) return outcome_;
   char why[160];
   const double f = s.F_ext.head<3>().norm(), t = s.F_ext.tail<3>().norm();
-  if (!s.controller_ok || !s.F_ext.allFinite() || !std::isfinite(s.depth_m) ||
-      !std::isfinite(s.max_joint_speed_rad_s) || s.max_joint_speed_rad_s > rules_.fault_joint_speed_rad_s ||
-      !(s.penetration_m <= rules_.fault_penetration_m)) {
-    std::snprintf(why, sizeof why, "t=%.3f s: %s", s.t_s,
-                  !s.controller_ok ? "controller reported a failure" : "non-finite or blown-up state");
+  // A fault names the check that tripped and its value.
+  const char* fault = nullptr;
+  char detail[120] = "";
+  if (!s.controller_ok) {
+    fault = "the controller reported a failure";
+  } else if (!s.F_ext.allFinite()) {
+    fault = "the sensed wrench is not finite";
+  } else if (!std::isfinite(s.depth_m)) {
+    fault = "the part's pose is not finite";
+  } else if (!std::isfinite(s.max_joint_speed_rad_s) || s.max_joint_speed_rad_s > rules_.fault_joint_speed_rad_s) {
+    std::snprintf(detail, sizeof detail, "joint speed %.3g rad/s beyond %.3g rad/s (the physics blew up)",
+                  s.max_joint_speed_rad_s, rules_.fault_joint_speed_rad_s);
+  } else if (!(s.penetration_m <= rules_.fault_penetration_m)) {
+    std::snprintf(detail, sizeof detail, "penetration %.3g mm beyond %.3g mm (the parts passed through each other)",
+                  s.penetration_m * 1e3, rules_.fault_penetration_m * 1e3);
+  }
+  if (fault || detail[0]) {
+    std::snprintf(why, sizeof why, "t=%.3f s: %s", s.t_s, fault ? fault : detail);
     reason_ = why;
     return outcome_ = Outcome::kSimFault;
   }

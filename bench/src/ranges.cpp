@@ -1,10 +1,8 @@
 #include "fitbench/bench/ranges.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <cstdio>
 #include <stdexcept>
+
+#include "fitbench/scenes/scene_ranges.h"
 
 namespace fitbench::bench {
 
@@ -18,8 +16,8 @@ const std::vector<Range>& episodeRanges() {
       {"offset_m", -0.05, 0.05, false, "m", "each component: within the block's face"},
       {"diameter_mm", 0, 500, true, "mm", "ISO 286 covers up to 500 mm"},
       {"budget_us", 0, 1e6, true, "us", "the controller-update budget"},
-      {"samples", 1, 100000, false, "", "integer"},
-      {"seed", 0, 18446744073709551615.0, false, "", "integer, the full 64 bits"},
+      {"samples", 1, 100000, false, "", "seeds seed, seed + 1, ...", true},
+      {"seed", 0, 18446744073709551615.0, false, "", "the full 64 bits, read exactly", true, "18446744073709551615"},
   };
   return ranges;
 }
@@ -30,42 +28,14 @@ const Range& rangeOf(const std::string& field) {
   throw std::logic_error("no range for field '" + field + "'");
 }
 
-namespace {
-std::string text(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", x);
-  return b;
-}
-std::string interval(const Range& r, double hi) {
-  // 2^64 − 1 has no exact double: the seed's bound is written out.
-  const std::string h = std::string(r.field) == "seed" ? "18446744073709551615" : text(hi);
-  return std::string(r.lo_open ? "(" : "[") + text(r.lo) + ", " + h + "]" + (*r.unit ? " " : "") + r.unit;
-}
-}  // namespace
-
 void checkRange(const std::string& field, double value, double hi_override) {
-  const Range& r = rangeOf(field);
-  const double hi = hi_override > 0 ? hi_override : r.hi;
-  const bool ok = std::isfinite(value) && (r.lo_open ? value > r.lo : value >= r.lo) && value <= hi;
-  if (!ok)
-    throw std::invalid_argument(field + ": " + text(value) + (*r.unit ? " " : "") + r.unit +
-                                " is outside the accepted range " + interval(r, hi) + " (" + r.why + ")");
-}
-
-bool parseSeed(const std::string& t, std::uint64_t& seed) {
-  if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos) return false;
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(t.c_str(), &end, 10);
-  if (errno == ERANGE || *end != '\0') return false;
-  seed = v;
-  return true;
+  fitbench::checkRange(rangeOf(field), value, hi_override);
 }
 
 std::string rangesMarkdown() {
-  std::string md = "| field | accepted range | note |\n|---|---|---|\n";
-  for (const auto& r : episodeRanges()) md += std::string("| `") + r.field + "` | " + interval(r, r.hi) + " | " + r.why + " |\n";
-  return md;
+  return "Episode options (suite entries and `fitbench episode`):\n\n" + rangeTableMarkdown(episodeRanges()) +
+         "\nScene fields (scene files and `--set` overrides; a list is checked per component):\n\n" +
+         rangeTableMarkdown(scenes::sceneRanges());
 }
 
 }  // namespace fitbench::bench

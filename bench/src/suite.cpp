@@ -13,6 +13,7 @@
 #include "fitbench/bench/ranges.h"
 #include "fitbench/controllers/controller.h"
 #include "fitbench/meshes/iso286.h"
+#include "fitbench/scenes/yaml_reader.h"
 
 namespace fitbench::bench {
 
@@ -27,40 +28,19 @@ const std::set<std::string> kEpisodeKeys = {"scene",    "fit",          "diamete
 // Keys whose single value is itself a list (a sweep over them is a list of lists).
 const std::set<std::string> kVectorKeys = {"misalign_rad", "offset_m"};
 
-struct Ctx {
-  std::string file;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& msg) const {
-    const int line = n.IsDefined() ? n.Mark().line + 1 : 0;
-    throw SuiteError(file + ":" + (line > 0 ? std::to_string(line) : std::string("?")) + ": " + field + ": " + msg);
-  }
-};
+using Reader = scenes::YamlReader;
 
-double number(const Ctx& c, const YAML::Node& n, const std::string& field) {
-  if (!n.IsScalar()) c.fail(n, field, "expected a number");
-  double x = 0;
-  try {
-    x = n.as<double>();
-  } catch (const YAML::Exception&) {
-    c.fail(n, field, "'" + n.Scalar() + "' is not a number");
-  }
-  if (!std::isfinite(x)) c.fail(n, field, "'" + n.Scalar() + "' is not finite");
-  return x;
-}
+[[noreturn]] void raiseSuiteError(const std::string& message) { throw SuiteError(message); }
 
-std::vector<double> numbers(const Ctx& c, const YAML::Node& n, const std::string& field) {
-  if (n.IsScalar()) return {number(c, n, field)};
+std::vector<double> numbers(const Reader& c, const YAML::Node& n, const std::string& field) {
+  if (n.IsScalar()) return {c.number(n, field)};
   if (!n.IsSequence()) c.fail(n, field, "expected a number or a list of numbers");
   std::vector<double> v;
-  for (const auto& e : n) v.push_back(number(c, e, field));
+  for (const auto& e : n) v.push_back(c.number(e, field));
   return v;
 }
 
-std::string text(const Ctx& c, const YAML::Node& n, const std::string& field) {
-  if (!n.IsScalar()) c.fail(n, field, "expected a string");
-  return n.Scalar();
-}
-
-void applyParams(const Ctx& c, const YAML::Node& n, const std::string& field, controllers::Params& p) {
+void applyParams(const Reader& c, const YAML::Node& n, const std::string& field, controllers::Params& p) {
   if (!n.IsMap()) c.fail(n, field, "expected a mapping of parameter names to values");
   for (const auto& kv : n) {
     const std::string k = kv.first.Scalar();
@@ -76,11 +56,11 @@ void applyParams(const Ctx& c, const YAML::Node& n, const std::string& field, co
     if (numeric)
       p.set(k, numbers(c, v, field + "." + k));
     else
-      p.setString(k, text(c, v, field + "." + k));
+      p.setString(k, c.text(v, field + "." + k));
   }
 }
 
-Eigen::Vector2d pair(const Ctx& c, const YAML::Node& n, const std::string& field) {
+Eigen::Vector2d pair(const Reader& c, const YAML::Node& n, const std::string& field) {
   const auto v = numbers(c, n, field);
   if (v.size() != 2) c.fail(n, field, "expected two numbers [x, y]");
   return {v[0], v[1]};
@@ -105,7 +85,7 @@ struct Extras {
 const std::string kSetPrefix = "set:";
 
 // One episode from a mapping of single values, on top of `base`.
-void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, EpisodeOptions& o, Extras& x) {
+void applyEpisode(const Reader& c, const std::map<std::string, YAML::Node>& kv, EpisodeOptions& o, Extras& x) {
   for (const auto& [k, v] : kv) {
     if (k.rfind(kSetPrefix, 0) == 0) {
       o.set.push_back({k.substr(kSetPrefix.size()), flowText(v)});
@@ -123,19 +103,18 @@ void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, Epi
       }
       continue;
     }
-    if (k == "scene") o.scene = text(c, v, k);
-    else if (k == "fit") o.fit = text(c, v, k);
-    else if (k == "realization") o.realization = text(c, v, k);
-    else if (k == "controller") o.controller = text(c, v, k);
-    else if (k == "group") o.group = text(c, v, k);
-    else if (k == "label") o.label = text(c, v, k);
+    if (k == "scene") o.scene = c.text(v, k);
+    else if (k == "fit") o.fit = c.text(v, k);
+    else if (k == "realization") o.realization = c.text(v, k);
+    else if (k == "controller") o.controller = c.text(v, k);
+    else if (k == "group") o.group = c.text(v, k);
+    else if (k == "label") o.label = c.text(v, k);
     else if (k == "diameter_mm") {
-      o.diameter_mm = number(c, v, k);  // ranges: checked by resolveEpisode (ranges.h)
+      o.diameter_mm = c.number(v, k);  // ranges: checked by resolveEpisode (ranges.h)
     } else if (k == "seed") {
-      const std::string t = v.IsScalar() ? v.Scalar() : "";
-      if (!parseSeed(t, o.seed)) c.fail(v, k, "'" + t + "' is not an integer in [0, 18446744073709551615]");
+      o.seed = c.seed(v, k);
     } else if (k == "max_duration_s") {
-      o.max_duration_s = number(c, v, k);
+      o.max_duration_s = c.number(v, k);
     } else if (k == "misalign_rad") {
       o.misalign_rad = pair(c, v, k);
       o.has_misalign = true;
@@ -143,9 +122,9 @@ void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, Epi
       o.offset_m = pair(c, v, k);
       o.has_offset = true;
     } else if (k == "budget_us") {
-      o.budget_us = number(c, v, k);
+      o.budget_us = c.number(v, k);
     } else if (k == "time_limit_s" || k == "settle_s" || k == "settle_push_N") {
-      const double x = number(c, v, k);
+      const double x = c.number(v, k);
       (k == "time_limit_s" ? o.time_limit_s : k == "settle_s" ? o.settle_s : o.settle_push_N) = x;
     } else if (k == "gains") {
       if (!v.IsMap()) c.fail(v, k, "expected a mapping {kp: [...], kd: [...]}");
@@ -157,35 +136,19 @@ void applyEpisode(const Ctx& c, const std::map<std::string, YAML::Node>& kv, Epi
     } else if (k == "params") {
       applyParams(c, v, k, o.params);
     } else if (k == "samples") {
-      const double n = number(c, v, k);
-      try {
-        checkRange("samples", n);
-      } catch (const std::invalid_argument& e) {
-        c.fail(v, k, std::string(e.what()).substr(std::string("samples: ").size()));
-      }
-      if (n != std::floor(n)) c.fail(v, k, "must be an integer, got " + v.Scalar());
-      x.samples = static_cast<int>(n);
+      x.samples = static_cast<int>(c.number(v, k, rangeOf("samples")));
     } else if (k == "trace") {
-      if (!v.IsScalar()) c.fail(v, k, "expected true or false");
-      try {
-        x.trace = v.as<bool>();
-      } catch (const YAML::Exception&) {
-        c.fail(v, k, "expected true or false, got '" + v.Scalar() + "'");
-      }
+      x.trace = c.flag(v, k);
     }
   }
 }
 
-std::map<std::string, YAML::Node> entries(const Ctx& c, const YAML::Node& n, const std::string& where) {
+std::map<std::string, YAML::Node> entries(const Reader& c, const YAML::Node& n, const std::string& where) {
   if (!n.IsMap()) c.fail(n, where, "expected a mapping of episode keys");
   std::map<std::string, YAML::Node> kv;
   for (const auto& e : n) {
     const std::string k = e.first.Scalar();
-    if (!kEpisodeKeys.count(k)) {
-      std::string known;
-      for (const auto& x : kEpisodeKeys) known += (known.empty() ? "" : ", ") + x;
-      c.fail(e.first, where + "." + k, "unknown key (known: " + known + ")");
-    }
+    if (!kEpisodeKeys.count(k)) c.fail(e.first, where + "." + k, "unknown key (known: " + Reader::join(kEpisodeKeys) + ")");
     kv[k] = e.second;
   }
   return kv;
@@ -203,7 +166,7 @@ void pushSamples(const EpisodeOptions& o, const YAML::Node& n, const Extras& x,
 }
 
 // Expands a sweep mapping: list-valued keys are dimensions, others are constants.
-void expandSweep(const Ctx& c, const YAML::Node& n, const std::string& where, const EpisodeOptions& base,
+void expandSweep(const Reader& c, const YAML::Node& n, const std::string& where, const EpisodeOptions& base,
                  const Extras& base_extras, std::vector<std::pair<EpisodeOptions, YAML::Node>>& out,
                  std::vector<bool>& trace) {
   auto kv = entries(c, n, where);
@@ -284,37 +247,20 @@ Suite shardOf(const Suite& suite, int k, int n) {
 }
 
 Suite loadSuite(const std::string& path) {
-  Ctx c{path};
-  if (!fs::is_regular_file(path)) throw SuiteError(path + ": no such suite file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw SuiteError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw SuiteError(path + ": " + e.what());
-  }
-  if (!root.IsMap()) throw SuiteError(path + ":1: expected a mapping with `episodes`, `sweep` or `sweeps`");
-  try {
-    scenes::rejectDuplicateKeys(root, path);
-  } catch (const scenes::SceneError& e) {
-    throw SuiteError(e.what());
-  }
+  const Reader c(path, raiseSuiteError);
+  const YAML::Node root = c.load();
+  if (!root.IsMap() || root.size() == 0)
+    c.fail(root, "(top level)", "expected a mapping with `episodes`, `sweep` or `sweeps`");
   Suite suite;
   suite.path = path;
   suite.name = fs::path(path).stem().string();
   EpisodeOptions base;
   Extras base_extras;
   std::vector<std::pair<EpisodeOptions, YAML::Node>> expanded;
-  for (const auto& e : root) {
-    const std::string k = e.first.Scalar();
-    if (k != "name" && k != "description" && k != "defaults" && k != "episodes" && k != "sweep" && k != "sweeps")
-      c.fail(e.first, k, "unknown key (known: name, description, defaults, episodes, sweep, sweeps)");
-  }
-  if (root["name"]) suite.name = text(c, root["name"], "name");
+  c.known(root, "", {"name", "description", "defaults", "episodes", "sweep", "sweeps"});
+  if (root["name"]) suite.name = c.text(root["name"], "name");
   if (root["defaults"]) applyEpisode(c, entries(c, root["defaults"], "defaults"), base, base_extras);
-  if (!root["episodes"] && !root["sweep"] && !root["sweeps"])
-    throw SuiteError(path + ":1: a suite needs `episodes`, `sweep` or `sweeps`");
+  if (!root["episodes"] && !root["sweep"] && !root["sweeps"]) c.fail(root, "(top level)", "a suite needs `episodes`, `sweep` or `sweeps`");
   if (const auto eps = root["episodes"]) {
     if (!eps.IsSequence()) c.fail(eps, "episodes", "expected a list of episodes");
     for (std::size_t i = 0; i < eps.size(); ++i) {
@@ -342,7 +288,7 @@ Suite loadSuite(const std::string& path) {
       std::string field = "episode";
       if (dynamic_cast<const meshes::FitError*>(&e)) field = o.realization.empty() || !node["realization"] ? "fit" : "realization";
       else if (dynamic_cast<const scenes::SceneError*>(&e)) field = std::string(e.what()).find("--set ") != std::string::npos ? "set" : "scene";
-      else if (dynamic_cast<const std::invalid_argument*>(&e)) {
+      else if (dynamic_cast<const RangeError*>(&e)) {
         // A range error reads "FIELD: value ... range": at the field's line when the entry has it.
         const std::string msg = e.what();
         const std::string named = msg.substr(0, msg.find(':'));

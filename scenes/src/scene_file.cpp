@@ -9,108 +9,24 @@
 
 #include "fitbench/meshes/connector.h"
 #include "fitbench/meshes/thread.h"
+#include "fitbench/scenes/scene_ranges.h"
+#include "fitbench/scenes/yaml_reader.h"
 
 namespace fitbench::scenes {
 
 namespace {
 
-// The value at map[key], or an undefined node when the map or the key is absent
-// (const access: never inserts).
-YAML::Node child(const YAML::Node& map, const std::string& key) {
-  if (!map.IsDefined() || !map.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-  const YAML::Node& m = map;
-  return m[key];
+[[noreturn]] void raiseSceneError(const std::string& message) { throw SceneError(message); }
+
+YAML::Node child(const YAML::Node& map, const std::string& key) { return YamlReader::child(map, key); }
+
+JointSide side(const YamlReader& r, const YAML::Node& map, const std::string& prefix, const std::string& key,
+               JointSide def) {
+  const std::string t = r.text(map, prefix, key, def == JointSide::kLink ? "link" : "motor");
+  if (t == "link") return JointSide::kLink;
+  if (t == "motor") return JointSide::kMotor;
+  r.fail(child(map, key), prefix + "." + key, "expected link or motor, got '" + t + "'");
 }
-
-struct Reader {
-  std::string file;
-  std::vector<SceneOverride> overrides;
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
-    if (n.Mark().line < 0) {  // a node an override made: name the override
-      for (auto it = overrides.rbegin(); it != overrides.rend(); ++it)
-        if (key == it->key || key.rfind(it->key + ".", 0) == 0 || it->key.rfind(key + ".", 0) == 0)
-          throw SceneError(file + ": --set " + it->text() + ": " + key + ": " + what);
-    }
-    const int line = n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
-    throw SceneError(file + ":" + std::to_string(line) + ": " + key + ": " + what);
-  }
-  int integer(const YAML::Node& map, const std::string& prefix, const std::string& key, int def, int lo, int hi) const {
-    const double v = number(map, prefix, key, def);
-    if (v != std::floor(v) || v < lo || v > hi)
-      fail(child(map, key), prefix + "." + key,
-           "must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + child(map, key).as<std::string>("?"));
-    return static_cast<int>(v);
-  }
-  JointSide side(const YAML::Node& map, const std::string& prefix, const std::string& key, JointSide def) const {
-    const std::string t = text(map, prefix, key, def == JointSide::kLink ? "link" : "motor");
-    if (t == "link") return JointSide::kLink;
-    if (t == "motor") return JointSide::kMotor;
-    fail(child(map, key), prefix + "." + key, "expected link or motor, got '" + t + "'");
-  }
-  void known(const YAML::Node& map, const std::string& prefix, const std::set<std::string>& keys) const {
-    if (!map.IsDefined() || map.IsNull()) return;
-    if (!map.IsMap()) fail(map, prefix, "expected a mapping");
-    for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
-      if (!keys.count(k)) {
-        std::string list;
-        for (const auto& x : keys) list += (list.empty() ? "" : ", ") + x;
-        fail(kv.first, prefix.empty() ? k : prefix + "." + k, "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
-  double number(const YAML::Node& map, const std::string& prefix, const std::string& key, double def,
-                bool positive = false, bool non_negative = false) const {
-    const YAML::Node n = child(map, key);
-    if (!n.IsDefined() || n.IsNull()) return def;
-    double v;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, prefix + "." + key, "expected a number, got '" + n.as<std::string>("?") + "'");
-    }
-    if (!std::isfinite(v)) fail(n, prefix + "." + key, "must be finite");
-    if (positive && !(v > 0)) fail(n, prefix + "." + key, "must be > 0, got " + n.as<std::string>());
-    if (non_negative && v < 0) fail(n, prefix + "." + key, "must be >= 0, got " + n.as<std::string>());
-    return v;
-  }
-  bool flag(const YAML::Node& map, const std::string& prefix, const std::string& key, bool def) const {
-    const YAML::Node n = child(map, key);
-    if (!n.IsDefined() || n.IsNull()) return def;
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, prefix + "." + key, "expected true or false");
-    }
-  }
-  std::string text(const YAML::Node& map, const std::string& prefix, const std::string& key,
-                   const std::string& def) const {
-    const YAML::Node n = child(map, key);
-    if (!n.IsDefined() || n.IsNull()) return def;
-    if (!n.IsScalar()) fail(n, prefix + "." + key, "expected a string");
-    return n.as<std::string>();
-  }
-  Eigen::VectorXd vec(const YAML::Node& map, const std::string& prefix, const std::string& key,
-                      const Eigen::VectorXd& def, bool non_negative = false) const {
-    const YAML::Node n = child(map, key);
-    if (!n.IsDefined() || n.IsNull()) return def;
-    if (!n.IsSequence() || static_cast<long>(n.size()) != def.size())
-      fail(n, prefix + "." + key, "expected a list of " + std::to_string(def.size()) + " numbers");
-    Eigen::VectorXd v(def.size());
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      try {
-        v(static_cast<long>(i)) = n[i].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(n[i], prefix + "." + key + "[" + std::to_string(i) + "]", "expected a number");
-      }
-      if (!std::isfinite(v(static_cast<long>(i))) || (non_negative && v(static_cast<long>(i)) < 0))
-        fail(n[i], prefix + "." + key + "[" + std::to_string(i) + "]",
-             non_negative ? "must be finite and >= 0" : "must be finite");
-    }
-    return v;
-  }
-};
 
 Isometry3 pose(const Eigen::VectorXd& xyz, const Eigen::VectorXd& rpy) {
   Isometry3 X = Isometry3::Identity();
@@ -124,7 +40,7 @@ Isometry3 pose(const Eigen::VectorXd& xyz, const Eigen::VectorXd& rpy) {
 // The `compliance:` section: `rigid`, `sourced`, or a mapping of elements that
 // changes a preset (`preset:`, default: the scene default) element by element.
 // (`compliance: rigid` is read as {preset: rigid}, so overrides can add to it.)
-void readCompliance(const Reader& r, const YAML::Node& root, ComplianceConfig& c) {
+void readCompliance(const YamlReader& r, const YAML::Node& root, ComplianceConfig& c) {
   const YAML::Node n = child(root, "compliance");
   if (!n.IsDefined() || n.IsNull()) return;
   if (!n.IsMap()) r.fail(n, "compliance", "expected rigid, sourced or a mapping of preset, joint, drive, sensor, grasp");
@@ -145,24 +61,24 @@ void readCompliance(const Reader& r, const YAML::Node& root, ComplianceConfig& c
            "K1_Nm_rad", "K2_Nm_rad", "K3_Nm_rad", "T1_Nm", "T2_Nm"});
   const std::string jp = "compliance.joint";
   c.joint.enabled = r.flag(j, jp, "enabled", c.joint.enabled);
-  c.joint.stiffness_scale = r.number(j, jp, "stiffness_scale", c.joint.stiffness_scale, true);
-  c.joint.damping_ratio = r.number(j, jp, "damping_ratio", c.joint.damping_ratio, false, true);
-  c.joint.rotor_inertia_kg_m2 = r.vec(j, jp, "rotor_inertia_kg_m2", c.joint.rotor_inertia_kg_m2, true);
+  c.joint.stiffness_scale = r.number(j, jp, "stiffness_scale", c.joint.stiffness_scale);
+  c.joint.damping_ratio = r.number(j, jp, "damping_ratio", c.joint.damping_ratio);
+  c.joint.rotor_inertia_kg_m2 = r.vec(j, jp, "rotor_inertia_kg_m2", c.joint.rotor_inertia_kg_m2);
   for (int i = 0; i < 7; ++i)
     if (!(c.joint.rotor_inertia_kg_m2(i) > 0))
       r.fail(child(j, "rotor_inertia_kg_m2"), jp + ".rotor_inertia_kg_m2[" + std::to_string(i) + "]", "must be > 0");
-  c.joint.friction_side = r.side(j, jp, "friction_side", c.joint.friction_side);
-  c.joint.encoder_side = r.side(j, jp, "encoder_side", c.joint.encoder_side);
+  c.joint.friction_side = side(r, j, jp, "friction_side", c.joint.friction_side);
+  c.joint.encoder_side = side(r, j, jp, "encoder_side", c.joint.encoder_side);
   Vector7 K1, K2, K3, T1, T2;
   for (int i = 0; i < 7; ++i) {
     const GearStiffness& g = c.joint.gear[i];
     K1(i) = g.K1_Nm_rad, K2(i) = g.K2_Nm_rad, K3(i) = g.K3_Nm_rad, T1(i) = g.T1_Nm, T2(i) = g.T2_Nm;
   }
-  K1 = r.vec(j, jp, "K1_Nm_rad", K1, true);
-  K2 = r.vec(j, jp, "K2_Nm_rad", K2, true);
-  K3 = r.vec(j, jp, "K3_Nm_rad", K3, true);
-  T1 = r.vec(j, jp, "T1_Nm", T1, true);
-  T2 = r.vec(j, jp, "T2_Nm", T2, true);
+  K1 = r.vec(j, jp, "K1_Nm_rad", K1);
+  K2 = r.vec(j, jp, "K2_Nm_rad", K2);
+  K3 = r.vec(j, jp, "K3_Nm_rad", K3);
+  T1 = r.vec(j, jp, "T1_Nm", T1);
+  T2 = r.vec(j, jp, "T2_Nm", T2);
   for (int i = 0; i < 7; ++i) {
     c.joint.gear[i] = {K1(i), K2(i), K3(i), T1(i), T2(i)};
     if (!c.joint.gear[i].valid())
@@ -171,8 +87,8 @@ void readCompliance(const Reader& r, const YAML::Node& root, ComplianceConfig& c
   const YAML::Node d = child(n, "drive");
   r.known(d, "compliance.drive", {"enabled", "bandwidth_hz", "delay_cycles"});
   c.drive.enabled = r.flag(d, "compliance.drive", "enabled", c.drive.enabled);
-  c.drive.bandwidth_hz = r.number(d, "compliance.drive", "bandwidth_hz", c.drive.bandwidth_hz, true);
-  c.drive.delay_cycles = r.integer(d, "compliance.drive", "delay_cycles", c.drive.delay_cycles, 0, 100);
+  c.drive.bandwidth_hz = r.number(d, "compliance.drive", "bandwidth_hz", c.drive.bandwidth_hz);
+  c.drive.delay_cycles = r.integer(d, "compliance.drive", "delay_cycles", c.drive.delay_cycles);
   auto spatial = [&](const std::string& name, SpatialCompliance& s, const std::set<std::string>& extra) {
     const YAML::Node e = child(n, name);
     std::set<std::string> keys = {"enabled", "stiffness", "stiffness_scale", "damping_ratio"};
@@ -180,13 +96,13 @@ void readCompliance(const Reader& r, const YAML::Node& root, ComplianceConfig& c
     const std::string p = "compliance." + name;
     r.known(e, p, keys);
     s.enabled = r.flag(e, p, "enabled", s.enabled);
-    s.stiffness = r.vec(e, p, "stiffness", s.stiffness, true);
+    s.stiffness = r.vec(e, p, "stiffness", s.stiffness);
     for (int i = 0; i < 6; ++i)
       if (s.enabled && !(s.stiffness(i) > 0))
         r.fail(child(e, "stiffness").IsDefined() ? child(e, "stiffness") : n, p + ".stiffness[" + std::to_string(i) + "]",
                "must be > 0");
-    s.stiffness_scale = r.number(e, p, "stiffness_scale", s.stiffness_scale, true);
-    s.damping_ratio = r.number(e, p, "damping_ratio", s.damping_ratio, false, true);
+    s.stiffness_scale = r.number(e, p, "stiffness_scale", s.stiffness_scale);
+    s.damping_ratio = r.number(e, p, "damping_ratio", s.damping_ratio);
     return e;
   };
   spatial("sensor", c.sensor, {});
@@ -286,35 +202,10 @@ std::string scenePath(const std::string& name) {
   throw SceneError("unknown scene '" + name + "' (no such file, and not one of: " + list + ")");
 }
 
-void rejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
-  if (node.IsMap()) {
-    std::map<std::string, int> seen;
-    for (const auto& e : node) {
-      const std::string key = e.first.IsScalar() ? e.first.Scalar() : "(complex key)";
-      const int line = e.first.Mark().line + 1;
-      if (auto [it, fresh] = seen.emplace(key, line); !fresh)
-        throw SceneError(file + ":" + std::to_string(line) + ": " + key + ": duplicated key (first at line " +
-                         std::to_string(it->second) + ")");
-      rejectDuplicateKeys(e.second, file);
-    }
-  } else if (node.IsSequence()) {
-    for (const auto& e : node) rejectDuplicateKeys(e, file);
-  }
-}
-
 PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
-  Reader r{path, overrides};
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw SceneError(path + ": cannot open scene file");
-  } catch (const YAML::Exception& e) {
-    throw SceneError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw SceneError(path + ":1: expected a mapping at the top level");
-  rejectDuplicateKeys(root, path);
+  const YamlReader r(path, raiseSceneError, &sceneRanges(), &overrides);
+  YAML::Node root = r.load();
+  if (!root.IsMap()) r.fail(root, "(top level)", "expected a mapping");
   auto presetForm = [](YAML::Node parent) {  // compliance: NAME -> compliance: {preset: NAME}
     YAML::Node c = parent["compliance"];
     if (c.IsDefined() && c.IsScalar()) {
@@ -376,7 +267,7 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
     r.fail(child(parts, "shape"), "parts.shape", e.what());
   }
   p.fit = r.text(parts, "parts", "fit", "H7/h6");
-  p.nominal_mm = r.number(parts, "parts", "nominal_mm", 20, true);
+  p.nominal_mm = r.number(parts, "parts", "nominal_mm", 20);
   try {
     meshes::evaluateFit(p.fit, p.nominal_mm);
   } catch (const meshes::FitError& e) {
@@ -387,16 +278,16 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
   } catch (const meshes::FitError& e) {
     r.fail(child(parts, "realization"), "parts.realization", e.what());
   }
-  p.seed = static_cast<std::uint64_t>(r.number(parts, "parts", "seed", 0, false, true));
-  p.peg_length_m = r.number(parts, "parts", "peg_length_m", p.peg_length_m, true);
-  p.hole_depth_m = r.number(parts, "parts", "hole_depth_m", p.hole_depth_m, true);
-  p.peg_chamfer_m = r.number(parts, "parts", "peg_chamfer_m", p.peg_chamfer_m, true);
-  p.hole_chamfer_m = r.number(parts, "parts", "hole_chamfer_m", p.hole_chamfer_m, true);
-  p.block_width_m = r.number(parts, "parts", "block_width_m", p.block_width_m, true);
-  p.block_height_m = r.number(parts, "parts", "block_height_m", p.block_height_m, true);
+  p.seed = r.seed(parts, "parts", "seed", 0);
+  p.peg_length_m = r.number(parts, "parts", "peg_length_m", p.peg_length_m);
+  p.hole_depth_m = r.number(parts, "parts", "hole_depth_m", p.hole_depth_m);
+  p.peg_chamfer_m = r.number(parts, "parts", "peg_chamfer_m", p.peg_chamfer_m);
+  p.hole_chamfer_m = r.number(parts, "parts", "hole_chamfer_m", p.hole_chamfer_m);
+  p.block_width_m = r.number(parts, "parts", "block_width_m", p.block_width_m);
+  p.block_height_m = r.number(parts, "parts", "block_height_m", p.block_height_m);
   p.peg_offset_um = r.number(parts, "parts", "peg_offset_um", 0);
   p.hole_offset_um = r.number(parts, "parts", "hole_offset_um", 0);
-  c.peg_density_kg_m3 = r.number(parts, "parts", "peg_density_kg_m3", c.peg_density_kg_m3, true);
+  c.peg_density_kg_m3 = r.number(parts, "parts", "peg_density_kg_m3", c.peg_density_kg_m3);
   c.connector = r.text(parts, "parts", "connector", "");
   if (!c.connector.empty()) {
     try {
@@ -419,14 +310,14 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
   r.known(contact, "contact",
           {"friction", "restitution", "threshold_m", "max_contacts", "sample_spacing_around_m",
            "sample_spacing_along_m"});
-  c.contact.friction = r.number(contact, "contact", "friction", c.contact.friction, false, true);
-  c.contact.restitution = r.number(contact, "contact", "restitution", c.contact.restitution, false, true);
-  c.contact.threshold_m = r.number(contact, "contact", "threshold_m", c.contact.threshold_m, true);
-  c.contact.max_contacts = static_cast<int>(r.number(contact, "contact", "max_contacts", c.contact.max_contacts, true));
+  c.contact.friction = r.number(contact, "contact", "friction", c.contact.friction);
+  c.contact.restitution = r.number(contact, "contact", "restitution", c.contact.restitution);
+  c.contact.threshold_m = r.number(contact, "contact", "threshold_m", c.contact.threshold_m);
+  c.contact.max_contacts = r.integer(contact, "contact", "max_contacts", c.contact.max_contacts);
   c.contact.sample_spacing_around_m =
-      r.number(contact, "contact", "sample_spacing_around_m", c.contact.sample_spacing_around_m, true);
+      r.number(contact, "contact", "sample_spacing_around_m", c.contact.sample_spacing_around_m);
   c.contact.sample_spacing_along_m =
-      r.number(contact, "contact", "sample_spacing_along_m", c.contact.sample_spacing_along_m, true);
+      r.number(contact, "contact", "sample_spacing_along_m", c.contact.sample_spacing_along_m);
 
   const YAML::Node start = child(root, "start");
   r.known(start, "start", {"approach_m", "offset_m", "misalign_rad", "yaw_rad", "seating"});
@@ -446,31 +337,31 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
 
   const YAML::Node physics = child(root, "physics");
   r.known(physics, "physics", {"substeps", "solver_iterations", "erp", "actuation_delay", "fast_contact_rows"});
-  c.sim.loop.substeps = static_cast<int>(r.number(physics, "physics", "substeps", c.sim.loop.substeps, true));
+  c.sim.loop.substeps = r.integer(physics, "physics", "substeps", c.sim.loop.substeps);
   c.sim.solver.iterations =
-      static_cast<int>(r.number(physics, "physics", "solver_iterations", c.sim.solver.iterations, true));
-  c.sim.solver.erp = r.number(physics, "physics", "erp", c.sim.solver.erp, true);
+      r.integer(physics, "physics", "solver_iterations", c.sim.solver.iterations);
+  c.sim.solver.erp = r.number(physics, "physics", "erp", c.sim.solver.erp);
   c.sim.loop.actuation_delay = r.flag(physics, "physics", "actuation_delay", false);
   c.sim.solver.fast_contact_rows = r.flag(physics, "physics", "fast_contact_rows", true);
 
   const YAML::Node sensor = child(root, "sensor");
   r.known(sensor, "sensor", {"sample_rate_hz", "lowpass_cutoff_hz", "noise_sigma", "bias", "resolution", "seed"});
-  c.sim.ft.sample_rate_hz = r.number(sensor, "sensor", "sample_rate_hz", 1000, true);
-  c.sim.ft.lowpass_cutoff_hz = r.number(sensor, "sensor", "lowpass_cutoff_hz", 0, false, true);
-  c.sim.ft.noise_sigma = r.vec(sensor, "sensor", "noise_sigma", Vector6::Zero(), true);
+  c.sim.ft.sample_rate_hz = r.number(sensor, "sensor", "sample_rate_hz", 1000);
+  c.sim.ft.lowpass_cutoff_hz = r.number(sensor, "sensor", "lowpass_cutoff_hz", 0);
+  c.sim.ft.noise_sigma = r.vec(sensor, "sensor", "noise_sigma", Vector6::Zero());
   c.sim.ft.bias = r.vec(sensor, "sensor", "bias", Vector6::Zero());
-  c.sim.ft.resolution = r.vec(sensor, "sensor", "resolution", Vector6::Zero(), true);
-  c.sim.ft.seed = static_cast<std::uint64_t>(r.number(sensor, "sensor", "seed", 1, false, true));
+  c.sim.ft.resolution = r.vec(sensor, "sensor", "resolution", Vector6::Zero());
+  c.sim.ft.seed = r.seed(sensor, "sensor", "seed", 1);
 
   const YAML::Node spindle = child(root, "spindle");
   r.known(spindle, "spindle", {"enabled", "rotor_mass_kg", "rotor_radius_m", "rotor_length_m", "reflected_inertia_kg_m2"});
   auto& sp = c.sim.arm.spindle;
   sp.enabled = r.flag(spindle, "spindle", "enabled", false);
-  sp.rotor_mass_kg = r.number(spindle, "spindle", "rotor_mass_kg", sp.rotor_mass_kg, true);
-  sp.rotor_radius_m = r.number(spindle, "spindle", "rotor_radius_m", sp.rotor_radius_m, true);
-  sp.rotor_length_m = r.number(spindle, "spindle", "rotor_length_m", sp.rotor_length_m, true);
+  sp.rotor_mass_kg = r.number(spindle, "spindle", "rotor_mass_kg", sp.rotor_mass_kg);
+  sp.rotor_radius_m = r.number(spindle, "spindle", "rotor_radius_m", sp.rotor_radius_m);
+  sp.rotor_length_m = r.number(spindle, "spindle", "rotor_length_m", sp.rotor_length_m);
   sp.reflected_inertia_kg_m2 =
-      r.number(spindle, "spindle", "reflected_inertia_kg_m2", sp.reflected_inertia_kg_m2, false, true);
+      r.number(spindle, "spindle", "reflected_inertia_kg_m2", sp.reflected_inertia_kg_m2);
 
   const YAML::Node drive = child(root, "drive");
   r.known(drive, "drive",
@@ -481,18 +372,18 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
     if (c.thread.empty()) r.fail(drive, "drive", "needs parts.thread (a screw to drive)");
     if (!sp.enabled) r.fail(drive, "drive", "needs spindle.enabled: true (the tool that turns the screw)");
   }
-  d.turns = r.number(drive, "drive", "turns", d.turns, true);
+  d.turns = r.number(drive, "drive", "turns", d.turns);
   d.rate_rad_s = r.number(drive, "drive", "rate_rad_s", d.rate_rad_s);
   if (d.rate_rad_s == 0) r.fail(child(drive, "rate_rad_s"), "drive.rate_rad_s", "must be non-zero");
-  d.torque_limit_Nm = r.number(drive, "drive", "torque_limit_Nm", d.torque_limit_Nm, true);
-  d.limits.tolerance = r.number(drive, "drive", "advance_tolerance", d.limits.tolerance, true);
-  d.limits.max_tilt_rad = r.number(drive, "drive", "max_tilt_rad", d.limits.max_tilt_rad, true);
-  d.limits.max_start_turns = r.number(drive, "drive", "max_start_turns", d.limits.max_start_turns, true);
-  d.limits.jam_cycles = static_cast<int>(r.number(drive, "drive", "jam_cycles", d.limits.jam_cycles, true));
+  d.torque_limit_Nm = r.number(drive, "drive", "torque_limit_Nm", d.torque_limit_Nm);
+  d.limits.tolerance = r.number(drive, "drive", "advance_tolerance", d.limits.tolerance);
+  d.limits.max_tilt_rad = r.number(drive, "drive", "max_tilt_rad", d.limits.max_tilt_rad);
+  d.limits.max_start_turns = r.number(drive, "drive", "max_start_turns", d.limits.max_start_turns);
+  d.limits.jam_cycles = r.integer(drive, "drive", "jam_cycles", d.limits.jam_cycles);
 
   const YAML::Node enc = child(root, "encoders");
   r.known(enc, "encoders", {"counts_per_rev"});
-  c.sim.encoders.counts_per_rev = r.number(enc, "encoders", "counts_per_rev", 524288, false, true);
+  c.sim.encoders.counts_per_rev = r.number(enc, "encoders", "counts_per_rev", 524288);
 
   // A scene file's robot is the compliant one unless it says otherwise (the C++
   // configurations stay rigid: the physics tests of parts and contact use them).

@@ -76,18 +76,22 @@ TEST(Outcome, NanOrBlowUpIsSimFaultAndTakesPrecedence) {
   CycleSample s = sample(0, kTarget, 500.0);  // would be estop and inserted, but ...
   s.F_ext(4) = NAN;
   EXPECT_EQ(a.step(s), Outcome::kSimFault);
+  EXPECT_NE(a.reason().find("the sensed wrench is not finite"), std::string::npos) << a.reason();
   OutcomeClassifier b({}, kTarget, kT);
   s = sample(0, 0.001);
   s.max_joint_speed_rad_s = 80.0;
   EXPECT_EQ(b.step(s), Outcome::kSimFault);
+  EXPECT_NE(b.reason().find("joint speed 80 rad/s beyond 50 rad/s"), std::string::npos) << b.reason();
   OutcomeClassifier c({}, kTarget, kT);
   s = sample(0, 0.001);
   s.penetration_m = 2e-3;
   EXPECT_EQ(c.step(s), Outcome::kSimFault);
+  EXPECT_NE(c.reason().find("penetration 2 mm beyond 1 mm"), std::string::npos) << c.reason();
   OutcomeClassifier d({}, kTarget, kT);
   s = sample(0, 0.001);
   s.controller_ok = false;
   EXPECT_EQ(d.step(s), Outcome::kSimFault);
+  EXPECT_NE(d.reason().find("the controller reported a failure"), std::string::npos) << d.reason();
   // An estop in the cycle the target is reached is an estop.
   OutcomeClassifier e({}, kTarget, kT);
   EXPECT_EQ(e.step(sample(0, kTarget, 100.0)), Outcome::kEstop);

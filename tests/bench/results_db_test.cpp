@@ -180,6 +180,43 @@ TEST(ResultsDb, ExportCsvAndJsonCarryEveryRowAndMetric) {
   EXPECT_THROW(cli::exportResults(tmp("missing.db").string(), "", "csv", false, nullptr), std::runtime_error);
 }
 
+// Unstable configurations through a suite. A part ten million times lighter
+// than air (1e-6 kg/m^3: 1.3e-11 kg) on the grasp's 4e5 N/m pads has
+// sqrt(k/m) ~ 2e8 rad/s, 1e5 times the 1 kHz step: the world blows up and the
+// parts pass through each other; that is a sim_fault whose reason names the
+// check and its value, on either scene family and under any controller.
+// Absurd gains also end the episode early, but the wrench they make trips the
+// e-stop before any state blows up (joint_pd at 1e9 N m/rad: 41 ms in free space),
+// so they are e-stops, and their stored metrics are still finite.
+TEST(PhysicsFaults, UnstableConfigurationsEndAsSimFaultWithTheirReason) {
+  const fs::path p = tmp("unstable.yaml");
+  std::ofstream(p) << "name: unstable\ndefaults: {time_limit_s: 0.15, settle_s: 0.05}\n"
+                      "sweeps:\n"
+                      "  - {controller: [scripted, pd_l, dwdob], set: {parts.peg_density_kg_m3: 1.0e-6}}\n"
+                      "  - {scene: connector_rj45, controller: scripted, set: {parts.peg_density_kg_m3: 1.0e-6}}\n"
+                      "  - {controller: joint_pd, gains: {kp: [1e9, 1e9, 1e9, 1e9, 1e9, 1e9, 1e9], "
+                      "kd: [1e7, 1e7, 1e7, 1e7, 1e7, 1e7, 1e7]}, set: {start.approach_m: 0.1}, label: absurd}\n";
+  const Suite suite = loadSuite(p.string());
+  ASSERT_EQ(suite.episodes.size(), 5u);
+  ResultsDb db(tmp("unstable.db").string());
+  runSuite(suite, db, quiet());
+  const auto rows = db.rows();
+  ASSERT_EQ(rows.size(), 5u);
+  int faults = 0;
+  for (const auto& r : rows) {
+    if (r.label == "absurd") {
+      EXPECT_TRUE(r.outcome == "estop" || r.outcome == "sim_fault") << r.outcome << ": " << r.reason;
+      EXPECT_TRUE(std::isfinite(r.metric("peak_force_N"))) << r.reason;
+      continue;
+    }
+    ++faults;
+    EXPECT_EQ(r.outcome, "sim_fault") << r.controller << " on " << r.scene << ": " << r.reason;
+    EXPECT_NE(r.reason.find("beyond 1 mm (the parts passed through each other)"), std::string::npos) << r.reason;
+    EXPECT_EQ(r.metric("success"), 0.0);
+  }
+  EXPECT_EQ(faults, 4);
+}
+
 TEST(Report, WritesMarkdownAndSelfContainedHtmlWithThePapersFigures) {
   const fs::path p = tmp("traced.yaml");
   std::ofstream(p) << "name: traced\ndefaults: {time_limit_s: 0.05, settle_s: 0.02, trace: true}\n"

@@ -112,11 +112,11 @@ TEST(Suite, OutOfRangeValuesAreRejectedWithFileLineFieldValueAndRange) {
   EXPECT_NE(dup.find("dup.yaml:4: controller: duplicated key (first at line 2)"), std::string::npos) << dup;
 }
 
-// The README's table of ranges is the validator's table.
-TEST(Ranges, TheReadmeListsTheValidatorsTable) {
-  std::ifstream in(std::string(FITBENCH_DATA_DIR) + "/README.md");
-  const std::string readme((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_NE(readme.find(rangesMarkdown()), std::string::npos) << "regenerate with `fitbench ranges`:\n" << rangesMarkdown();
+// docs/reliability.md lists the validators' tables.
+TEST(Ranges, TheDocsListTheValidatorsTables) {
+  std::ifstream in(std::string(FITBENCH_DATA_DIR) + "/docs/reliability.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(doc.find(rangesMarkdown()), std::string::npos) << "regenerate with `fitbench ranges`:\n" << rangesMarkdown();
 }
 
 TEST(Suite, SweepIsTheCartesianProductInRowMajorOrder) {
@@ -214,7 +214,7 @@ TEST(Suite, ErrorsNameFileLineAndField) {
     EXPECT_NE(e.find(c.expect_line), std::string::npos) << c.name << ": " << e;
     EXPECT_NE(e.find(c.expect_field), std::string::npos) << c.name << ": " << e;
   }
-  EXPECT_NE(errorOf("/nonexistent/suite.yaml").find("no such suite file"), std::string::npos);
+  EXPECT_NE(errorOf("/nonexistent/suite.yaml").find("no such file"), std::string::npos);
 }
 
 TEST(Suite, ARejectedSuiteLeavesTheDatabaseExactlyAsItWas) {

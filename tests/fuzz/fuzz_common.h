@@ -1,7 +1,8 @@
 // Shared by the libFuzzer targets (tools/fuzz.sh): the input as text, and the
-// one rule every target checks — bad input ends in the module's documented
-// error (a std::exception with a message), never in a crash, a hang or an
-// undocumented exception type. Anything else aborts and libFuzzer reports it.
+// one rule every target checks — bad input ends in the documented error type
+// with a message (InputError for fitbench's own parsers), never in a crash, a
+// hang or another exception type. Anything else aborts (an escaping exception
+// terminates) and libFuzzer reports it.
 #pragma once
 
 #include <cstdint>
@@ -36,11 +37,11 @@ inline std::string file(const std::string& contents, const char* suffix) {
   return path;
 }
 
-template <class F>
+template <class Error, class F>
 void expectCleanError(F&& f) {
   try {
     f();
-  } catch (const std::exception& e) {
+  } catch (const Error& e) {
     if (std::string(e.what()).empty()) std::abort();  // an error must say what is wrong
   }
 }

@@ -4,6 +4,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string xml = fitbench::fuzz::text(data, size);
-  fitbench::fuzz::expectCleanError([&] { fitbench::controllers::RobotModel::fromUrdfString(xml); });
+  fitbench::fuzz::expectCleanError<std::exception>([&] { fitbench::controllers::RobotModel::fromUrdfString(xml); });
   return 0;
 }

@@ -6,9 +6,17 @@
 #include <filesystem>
 #include <fstream>
 
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+
 #include "fitbench/bench/episode.h"
+#include "fitbench/common/ranges.h"
+#include "fitbench/meshes/iso286.h"
+#include "fitbench/scenes/scene_ranges.h"
 #include "fitbench/scenes/scene_file.h"
 #include "temp_support.h"
+#include "test_support.h"
 
 namespace fitbench::scenes {
 namespace {
@@ -110,6 +118,95 @@ TEST(SceneFile, BadFieldsAreRejectedNamingFileLineAndKey) {
   expectError("robot:\n  urdf: missing.urdf\n", "robot.urdf", "2");
   expectError("robot: [1, 2\n", "invalid YAML", "");
   EXPECT_THROW(scenePath("no_such_scene"), SceneError);
+}
+
+// Every row of the scene range table is a field the reader checks: a value just
+// outside the row's range, set through `--set`, is refused naming the override,
+// the key, the value and the range (a row the reader never read would pass).
+// Vector fields get a list of the file's length with the bad value first.
+TEST(SceneFile, EveryRowOfTheRangeTableIsEnforced) {
+  const std::string peg = scenePath("peg_in_hole"), screw = scenePath("screw_m6");
+  // A list's length in the shipped file (1: a scalar, or absent from it).
+  const YAML::Node tree = YAML::LoadFile(peg);
+  auto lengthInFile = [&](const std::string& key) {
+    YAML::Node n = YAML::Clone(tree);
+    for (std::size_t start = 0, dot; n.IsDefined(); start = dot + 1) {
+      dot = key.find('.', start);
+      n = n.IsMap() ? YAML::Node(n[key.substr(start, dot - start)]) : YAML::Node(YAML::NodeType::Undefined);
+      if (dot == std::string::npos) break;
+    }
+    return n.IsDefined() && n.IsSequence() ? static_cast<int>(n.size()) : 1;
+  };
+  int checked = 0;
+  for (const Range& r : sceneRanges()) {
+    const std::string key = r.field;
+    const bool screw_only = key.rfind("drive.", 0) == 0 || key.rfind("spindle.", 0) == 0;
+    const double bad = r.lo_open ? r.lo : r.lo - std::max(1.0, std::abs(r.lo));
+    char number[40];
+    std::snprintf(number, sizeof number, "%.17g", bad);
+    std::string value = number;
+    const int n = lengthInFile(key);
+    if (n > 1) {
+      value = "[" + value;
+      for (int i = 1; i < n; ++i) value += ", " + std::to_string(r.hi);
+      value += "]";
+    }
+    std::string msg;
+    try {
+      loadPegInHoleScene(screw_only ? screw : peg, {parseSceneOverride(key + "=" + value)});
+    } catch (const SceneError& e) {
+      msg = e.what();
+    }
+    const bool is_seed = key.size() >= 4 && key.compare(key.size() - 4, 4, "seed") == 0;
+    EXPECT_NE(msg.find("--set " + key + "="), std::string::npos) << key << ": " << msg;
+    EXPECT_NE(msg.find(is_seed ? "is not an integer" : "outside the accepted range " + rangeInterval(r, r.hi)),
+              std::string::npos)
+        << key << ": " << msg;
+    if (r.integer && !is_seed) {  // whole numbers only
+      std::string frac;
+      try {
+        loadPegInHoleScene(screw_only ? screw : peg, {parseSceneOverride(key + "=" + std::to_string(r.lo + 0.5))});
+      } catch (const SceneError& e) {
+        frac = e.what();
+      }
+      EXPECT_NE(frac.find("an integer"), std::string::npos) << key << ": " << frac;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 60);
+}
+
+// In a file, the error gives the file's line.
+TEST(SceneFile, OutOfRangeFieldsNameLineFieldValueAndRange) {
+  const std::string robot = "robot:\n  urdf: " + testing::pandaUrdf() + "\n";
+  expectError(robot + "contact:\n  restitution: 2\n", "contact.restitution: 2 is outside the accepted range [0, 1]", "4");
+  expectError(robot + "physics: {erp: 1.5}\n", "physics.erp: 1.5 is outside the accepted range (0, 1]", "3");
+  expectError(robot + "compliance:\n  joint:\n    K1_Nm_rad: [1, 1, -1, 1, 1, 1, 1]\n",
+              "compliance.joint.K1_Nm_rad[2]: -1 N m/rad is outside", "5");
+  expectError(robot + "parts: {peg_density_kg_m3: 1e6}\n", "parts.peg_density_kg_m3: 1000000 kg/m^3 is outside", "3");
+  // Seeds are read exactly, to 2^64 − 1.
+  const PegInHoleConfig big =
+      loadPegInHoleScene(writeScene("seed.yaml", robot + "sensor: {seed: 18446744073709551615}\n"));
+  EXPECT_EQ(big.sim.ft.seed, 18446744073709551615ull);
+}
+
+// Every module's bad-input error is an InputError: one catch serves a caller.
+TEST(InputErrors, EveryModulesErrorIsAnInputError) {
+  auto caught = [](auto&& f) {
+    try {
+      f();
+    } catch (const InputError&) {
+      return true;
+    } catch (...) {
+    }
+    return false;
+  };
+  const std::string bad = writeScene("bad_input.yaml", "parts: {nominal_mm: 0}\n");
+  EXPECT_TRUE(caught([&] { loadPegInHoleScene(bad); }));                                       // SceneError
+  EXPECT_TRUE(caught([] { meshes::evaluateFit("Q7/h6", 20); }));                                // FitError
+  EXPECT_TRUE(caught([] { controllers::Params p; p.set("kp", {1.0}); p.rejectUnknown({}, "x"); }));  // ConfigError
+  EXPECT_TRUE(caught([] { checkRange(sceneRangeOf("physics.erp"), 2.0); }));                     // RangeError
+  EXPECT_FALSE(caught([] { throw std::runtime_error("not an input error"); }));
 }
 
 TEST(Episode, ResultIsWellFormedAndDeterministic) {

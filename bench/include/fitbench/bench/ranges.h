@@ -1,22 +1,15 @@
 // The accepted range of every numeric episode option, in one table: suites, the
 // CLI and resolveEpisode check against it, and `fitbench ranges` prints it (the
-// README's table is that output). A value outside throws std::invalid_argument
-// naming the field, the value and the range.
+// README's table is that output). A value outside throws RangeError naming the
+// field, the value and the range.
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
-namespace fitbench::bench {
+#include "fitbench/common/ranges.h"
 
-struct Range {
-  const char* field;
-  double lo, hi;
-  bool lo_open;       // (lo, hi] instead of [lo, hi]
-  const char* unit;
-  const char* why;
-};
+namespace fitbench::bench {
 
 // Durations are bounded by max_duration_s (default below), which a suite or the
 // CLI may raise up to its own bound.
@@ -27,10 +20,9 @@ const Range& rangeOf(const std::string& field);  // throws std::logic_error for 
 // Checks `value` against the field's range; `hi_override` > 0 replaces the upper
 // bound (the durations' max_duration_s).
 void checkRange(const std::string& field, double value, double hi_override = 0);
+// Both tables, episode options and scene fields, as `fitbench ranges` prints them.
 std::string rangesMarkdown();
 
-// A seed as text: decimal digits only, 0 to 2^64 − 1, read exactly (a double
-// would round beyond 2^53). False for anything else.
-bool parseSeed(const std::string& text, std::uint64_t& seed);
+using fitbench::parseSeed;  // common/ranges.h
 
 }  // namespace fitbench::bench

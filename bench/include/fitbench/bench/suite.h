@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "fitbench/bench/episode.h"
+#include "fitbench/common/input_error.h"
 
 namespace fitbench::bench {
 
-class SuiteError : public std::runtime_error {
+class SuiteError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct Suite {

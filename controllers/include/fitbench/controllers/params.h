@@ -9,11 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "fitbench/common/input_error.h"
+
 namespace fitbench::controllers {
 
-class ConfigError : public std::runtime_error {
+// A controller's name or parameter a user gave that it refuses.
+class ConfigError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 class Params {

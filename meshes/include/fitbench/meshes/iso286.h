@@ -13,11 +13,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "fitbench/common/input_error.h"
+
 namespace fitbench::meshes {
 
-class FitError : public std::invalid_argument {
+class FitError : public InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using InputError::InputError;
 };
 
 // Standard tolerance IT<grade> in µm for nominal size D (mm). Grades 1..16.

@@ -1,18 +1,20 @@
-// Scene descriptions in YAML (scenes/*.yaml). Every field is validated; an error
-// names the file, the line and the key.
+// Scene descriptions in YAML (scenes/*.yaml), read by the YAML reader
+// (yaml_reader.h). Every field is validated, numbers against the scene range
+// table (scene_ranges.h); an error names the file, the line and the key.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "fitbench/common/input_error.h"
 #include "fitbench/scenes/peg_in_hole.h"
 
 namespace fitbench::scenes {
 
-class SceneError : public std::runtime_error {
+class SceneError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // An override of one scene key, `--set DOTTED.KEY=VALUE`: the value is YAML (a
@@ -27,15 +29,7 @@ struct SceneOverride {
 SceneOverride parseSceneOverride(const std::string& text);
 
 }  // namespace fitbench::scenes
-namespace YAML {
-class Node;
-}
 namespace fitbench::scenes {
-
-// Throws SceneError "FILE:LINE: KEY: duplicated key (first at line N)" for the
-// first mapping, at any depth, that has a key twice (YAML forbids it; the parser
-// would keep the first silently). Scenes and suites both check with it.
-void rejectDuplicateKeys(const YAML::Node& root, const std::string& file);
 
 // Loads a peg-in-hole scene file with overrides applied in order. Throws
 // SceneError naming file, line (or the override) and key.

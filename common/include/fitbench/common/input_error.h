@@ -1,0 +1,18 @@
+// The one base type of bad-input errors: a file, field, value or option a user
+// gave that fitbench refuses. Every module's own error (SceneError, SuiteError,
+// FitError, ConfigError, RangeError) derives from it, so a caller catches one
+// type; the CLI maps it to a usage error (exit 2). The message names the file and
+// line where there is one, the field, the value and what is accepted.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace fitbench {
+
+class InputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+}  // namespace fitbench
