@@ -1,7 +1,7 @@
 # Instruction set of the project's own code (Debian's libraries are untouched).
 # A control cycle on the recursive model takes ~35 % fewer instructions with
 # AVX2's three-operand forms and FMA (x86-64-v3) than with the x86-64 baseline's
-# SSE2 (callgrind; README, "Latency"). The suite is built where it runs, so
+# SSE2 (callgrind; docs/latency.md). The suite is built where it runs, so
 # `auto` uses x86-64-v3 when this machine supports it. Results differ between ISA
 # levels by rounding, so the level is part of the code version in every key.
 set(FITBENCH_ISA "auto" CACHE STRING "ISA of fitbench's code: auto, x86-64-v3 or baseline")

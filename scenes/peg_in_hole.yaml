@@ -5,7 +5,7 @@ robot:
   urdf: robots/panda_ft.urdf
   base_xyz: [0, 0, 0]              # [m] base pose in world
   base_rpy: [0, 0, 0]              # [rad]
-  joint_friction: true             # Coulomb levels of Gaz et al. 2019 (README)
+  joint_friction: true             # Coulomb levels of Gaz et al. 2019 (docs/robot.md)
   payload_known: true              # the controller model includes the peg
 fixture:
   hole_xyz: [-0.216, -0.340, 0.20] # [m] centre of the hole's entry in world (paper table I: x, y)
@@ -24,7 +24,7 @@ parts:
   block_height_m: 0.035
   peg_density_kg_m3: 7850          # steel
 contact:
-  friction: 0.57                   # steel on steel, dry, kinetic (README: source)
+  friction: 0.57                   # steel on steel, dry, kinetic (docs/contact.md: source)
   restitution: 0.0
   threshold_m: 5.0e-5
   max_contacts: 24
@@ -34,13 +34,13 @@ start:
   approach_m: 0.0                  # tip centre at the entry plane (the tilted rim just inside the chamfer)
   offset_m: [0, 0]                 # lateral tip offset (world x, y)
   misalign_rad: [0.02, 0.02]       # paper table I: w_x, w_y
-  seating: auto                    # auto | scripted | impedance (README, "Start of an episode")
+  seating: auto                    # auto | scripted | impedance (docs/scenes.md, "Start of an episode")
 physics:
   substeps: 1                      # per 1 ms control cycle
   solver_iterations: 30
   erp: 0.5
   actuation_delay: false
-  fast_contact_rows: true          # per-link unit responses for contact rows (README); false: Bullet's set-up
+  fast_contact_rows: true          # per-link unit responses for contact rows (docs/contact.md); false: Bullet's set-up
 sensor:
   sample_rate_hz: 1000
   lowpass_cutoff_hz: 0             # 0: none
@@ -67,7 +67,7 @@ compliance:
     T2_Nm: [48, 48, 48, 48, 6.9, 6.9, 6.9]
     stiffness_scale: 1.0
     # Franka's reflected rotor inertias of the FR3 (Drake's franka_description
-    # README); MuJoCo Menagerie's identified armature is 0.195 / 0.074.
+    # docs/compliance.md); MuJoCo Menagerie's identified armature is 0.195 / 0.074.
     rotor_inertia_kg_m2: [0.605721456, 0.605721456, 0.462474144, 0.462474144, 0.205544064, 0.205544064, 0.205544064]
     damping_ratio: 0.05            # of sqrt(K1 B), assumed
     friction_side: link            # Gaz et al. identified it from link-side torques

@@ -1,5 +1,5 @@
 # The physics-test set-up of tests/scenes/peg_in_hole_test.cpp as a scene, for
-# timing the contact (README, "Peg-in-hole ... Measured"): coaxial 20 mm H7/h6,
+# timing the contact (docs/contact.md, "Measured"): coaxial 20 mm H7/h6,
 # no joint friction, exact encoders.
 # Units are SI; paths are relative to this file.
 robot:
@@ -25,7 +25,7 @@ parts:
   block_height_m: 0.035
   peg_density_kg_m3: 7850          # steel
 contact:
-  friction: 0.57                   # steel on steel, dry, kinetic (README: source)
+  friction: 0.57                   # steel on steel, dry, kinetic (docs/contact.md: source)
   restitution: 0.0
   threshold_m: 5.0e-5
   max_contacts: 24
@@ -40,7 +40,7 @@ physics:
   solver_iterations: 30
   erp: 0.5
   actuation_delay: false
-  fast_contact_rows: true          # per-link unit responses for contact rows (README); false: Bullet's set-up
+  fast_contact_rows: true          # per-link unit responses for contact rows (docs/contact.md); false: Bullet's set-up
 sensor:
   sample_rate_hz: 1000
   lowpass_cutoff_hz: 0             # 0: none

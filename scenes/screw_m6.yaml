@@ -13,7 +13,7 @@ contact:
   friction: 0.57                     # dry steel on steel (handbook figure)
   threshold_m: 5.0e-5
   max_contacts: 24
-  sample_spacing_around_m: 0.0004    # the flanks need it: 1 mm lets 10 µm penetrations through (README)
+  sample_spacing_around_m: 0.0004    # the flanks need it: 1 mm lets 10 µm penetrations through (docs/scenes.md)
   sample_spacing_along_m: 0.0001
 start:
   approach_m: 0.0                    # tip at the countersink's top
@@ -30,7 +30,7 @@ drive:
   advance_tolerance: 0.2
   max_tilt_rad: 0.0349
 physics:
-  solver_iterations: 300             # a jammed, wedged screw needs them: at 30, 49 µm penetration (README)
+  solver_iterations: 300             # a jammed, wedged screw needs them: at 30, 49 µm penetration (docs/scenes.md)
 # The compliant robot (scenes/peg_in_hole.yaml lists every value), with the screw
 # held by the spindle's bit rather than by finger pads: that hold is taken rigid
 # (assumed; docs/compliance.md).

@@ -41,11 +41,12 @@ fitbench_test(leaderboard_test bench/leaderboard_test.cpp)
 target_link_libraries(leaderboard_test PRIVATE fitbench::bench)
 
 # The microbenchmarks run in CI in a short mode: every benchmark runs, its speed
-# is not judged (speed is read from full runs, README "Latency").
+# is not judged (speed is read from full runs, docs/latency.md).
 add_test(NAME fitbench_micro_smoke COMMAND fitbench_micro --benchmark_min_time=0.001)
 find_program(FITBENCH_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME micro_compare_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/micro_compare_test.py)
 add_test(NAME compare_results_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_results_test.py)
+add_test(NAME docs_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/docs_test.py)
 fitbench_test(screw_scene_test scenes/screw_scene_test.cpp)
 fitbench_test(connector_scene_test scenes/connector_scene_test.cpp)
 fitbench_test(joint_spring_test scenes/joint_spring_test.cpp)
@@ -53,6 +54,7 @@ fitbench_test(rigid_reference_test bench/rigid_reference_test.cpp)
 target_link_libraries(rigid_reference_test PRIVATE fitbench::bench)
 target_compile_definitions(rigid_reference_test PRIVATE FITBENCH_ISA_LEVEL="${FITBENCH_ISA_LEVEL}")
 fitbench_test(compliance_test scenes/compliance_test.cpp)
+fitbench_test(stock_bullet_test scenes/stock_bullet_test.cpp)
 
 # The installed package and the user-controller example built against it.
 add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}

@@ -6,9 +6,11 @@ version); every outcome and metric column is compared exactly (as stored, to
 the last bit). Timing columns (wall time, real-time factor, latency) and the
 bookkeeping columns (key, code version, dates, trace path) are not physics and
 are skipped. Exit 0: the same episodes with identical results; 1: differences
-(listed); 2: bad input.
+(listed); 2: bad input. --ignore-scene-text matches episodes without the hash
+of their scene file's text (scene_sha), for an edit of a scene file that leaves
+its values alone (a comment): check that with the diff.
 
-  tools/compare_results.py BEFORE.db AFTER.db [--suite NAME]
+  tools/compare_results.py BEFORE.db AFTER.db [--suite NAME] [--ignore-scene-text]
 """
 import argparse
 import json
@@ -19,7 +21,7 @@ SKIP = {"key", "code_version", "started_at", "finished_at", "trace_path", "wall_
         "latency_p50_us", "latency_p99_us", "latency_p999_us", "latency_max_us", "over_budget", "config_json"}
 
 
-def load(path, suite):
+def load(path, suite, ignore_scene_text=False):
     try:
         con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
         cur = con.execute("SELECT * FROM episodes" + (" WHERE suite = ?" if suite else ""),
@@ -33,6 +35,8 @@ def load(path, suite):
         rec = dict(zip(cols, r))
         cfg = json.loads(rec["config_json"])
         cfg.pop("code_version", None)
+        if ignore_scene_text:
+            cfg.pop("scene_sha", None)
         ident = json.dumps(cfg, sort_keys=True)
         rows[ident] = {k: v for k, v in rec.items() if k not in SKIP}
     return rows
@@ -43,8 +47,10 @@ def main():
     ap.add_argument("before")
     ap.add_argument("after")
     ap.add_argument("--suite")
+    ap.add_argument("--ignore-scene-text", action="store_true")
     a = ap.parse_args()
-    before, after = load(a.before, a.suite), load(a.after, a.suite)
+    before = load(a.before, a.suite, a.ignore_scene_text)
+    after = load(a.after, a.suite, a.ignore_scene_text)
     problems = []
     for ident in sorted(set(before) | set(after)):
         if ident not in after:

@@ -227,7 +227,7 @@ EpisodeResult runEpisode(const EpisodeOptions& in) {
   if (drive.enabled) arm.setSpindleCommand(0.0, drive.torque_limit_Nm);
 
   // Seating: a pose-holding push brings the peg to rest on the entry (the hole is
-  // localized; README, "Start of an episode"); then the controller under test
+  // localized; docs/scenes.md, "Start of an episode"); then the controller under test
   // takes over. Nothing of this phase enters the metrics.
   long first_cycle = 0;
   if (opt.settle_s > 0) {

@@ -89,7 +89,7 @@ std::string leaderboardMarkdown(const std::vector<BoardRow>& rows) {
       o << (current.empty() ? "" : "\n") << "### " << title << "\n\n";
       if (r.spec_max_insertion_force_N > 0)
         o << "Specified maximum insertion force: " << fmt("%g", r.spec_max_insertion_force_N)
-          << " N (README, \"Connector scenes\"); compare the peak axial force.\n\n";
+          << " N (docs/scenes.md, \"Connector scenes\"); compare the peak axial force.\n\n";
       o << "| controller | n | success [95% CI] | peak \\|F\\| median / worst [N] | peak \\|T\\| median / worst [N m] "
            "| peak axial median / worst [N] | time to success median [s] | latency p99 [µs] | outcomes |\n"
         << "|---|---:|---|---|---|---|---:|---:|---|\n";

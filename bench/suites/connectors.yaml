@@ -19,7 +19,7 @@ sweeps:
     scene: [connector_usb_a, connector_rj45]
     controller: [pd_l, pd_h, cwdob, dwdob]
     misalign_rad: [[0, 0], [0.01, 0.01]]
-  # The classic task-space laws (README, "The controllers") with their own defaults.
+  # The classic task-space laws (docs/controllers.md) with their own defaults.
   - group: zoo
     scene: [connector_usb_a, connector_rj45]
     controller: [impedance, admittance, hybrid, spiral_search, tdpc]

@@ -1,7 +1,7 @@
 # The default suite: the founding paper's two experiments (Choi, Jeong, Oh,
 # "Zero Wrench Control via Wrench Disturbance Observer", sec. VI) at 20 mm H7/h6.
 # Start pose: paper table I (x = -0.216 m, y = -0.340 m in the base; w_x, w_y),
-# the rest is ours (README, "Start of an episode"): z at the entry, w_z = 0, the
+# the rest is ours (docs/scenes.md, "Start of an episode"): z at the entry, w_z = 0, the
 # peg seated on the entry by a 0.5 s pose-holding push before the controller starts.
 name: paper
 defaults:
@@ -73,8 +73,8 @@ sweeps:
       - [-0.0243, 0.0176]
       - [-0.0243, -0.0176]
       - [0.0093, -0.0285]
-  # Time-domain passivity control around the paper's laws (README, "The
-  # controllers"): tdpc's default inner law (impedance) never generates energy,
+  # Time-domain passivity control around the paper's laws (docs/controllers.md):
+  # tdpc's default inner law (impedance) never generates energy,
   # so its damper stays off; around the zero-wrench laws it has work to do.
   - group: tdpc_inner
     controller: tdpc

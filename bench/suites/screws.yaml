@@ -1,7 +1,7 @@
 # Screw driving (scenes/screw_*.yaml): M4, M6 and M8 screws in a tool spindle over
 # tapped nut blocks; the spindle turns at 60 rpm with a 0.1 N m clutch; success
 # is 3 turns driven after the thread engages, without cross-threading or e-stop
-# (README, "Screw driving"). Starts: coaxial, and tilted 0.5° and 1.5° about x
+# (docs/scenes.md, "Screw driving"). Starts: coaxial, and tilted 0.5° and 1.5° about x
 # (a scripted stiff hold threads the first and jams on the second, tests).
 # The controllers feed 5 N along the screw axis (per-task feed, `params`) and
 # hold yaw against the drive's reaction (the default role of Tz):

@@ -1,4 +1,4 @@
-# The Monte Carlo tolerance sweep (README, "Sweeps at scale"): every ISO 286 fit
+# The Monte Carlo tolerance sweep (docs/scale.md): every ISO 286 fit
 # class from loose clearance to interference, at three sizes, every controller
 # of the zoo, three sampled realizations of each fit (the part sizes drawn within
 # their tolerance zones, one seed each), coaxial and tilted by 10 mrad. Read it

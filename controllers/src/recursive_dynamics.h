@@ -1,5 +1,5 @@
 // Fixed-size recursive kinematics and dynamics of the 7-joint chain, the default
-// backend of RobotModel (README, "Robot model: recursive backend"). All
+// backend of RobotModel (docs/robot.md, "Controller model"). All
 // quantities in the base frame B with spatial vectors [ω; v_Bo] (Plücker, at B's
 // origin), so every joint's motion axis is S_i = [z_i; o_i × z_i]:
 //   forward kinematics  one fixed transform and one rotation about z per joint

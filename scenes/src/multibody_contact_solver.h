@@ -5,7 +5,7 @@
 // Bullet builds each contact row (one normal, two friction per contact) by
 // walking the chain for the row's Jacobian and then running the articulated-body
 // response to a unit impulse: 8,750 instructions per row, 44 % of an H7/h6
-// insertion episode (callgrind; README, "Peg-in-hole"). Both are linear in the
+// insertion episode (callgrind; docs/contact.md, "Contact rows"). Both are linear in the
 // row's wrench at the link origin, a = [d; (p − o) × d] for a direction d at a
 // point p, so this solver computes them once per link and step for the six unit
 // wrenches and combines them per row (13 multiply-adds per entry). The rows'

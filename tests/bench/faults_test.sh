@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Results under faults (README, "Reliability"): runs killed with SIGKILL and
+# Results under faults (docs/reliability.md): runs killed with SIGKILL and
 # stopped with SIGTERM at random points keep every finished episode exactly once
 # and an intact database; two processes writing one database at once both
 # succeed; a full disk, a file that is not a database, a newer schema and a

@@ -56,7 +56,7 @@ TEST_P(ClearanceFit, CoaxialPegSlidesToFullDepth) {
   EXPECT_GT(scene.state().depth_m, scene.targetDepth_m() - 1e-6) << "stopped at " << scene.state().depth_m;
   EXPECT_LT(scene.maxPenetration_m(), 0.1 * scene.parts().radial_clearance_m)
       << "radial clearance " << scene.parts().radial_clearance_m;
-  // The figures of the README's table (`--gtest_output=json`).
+  // The figures of docs/contact.md's table (`--gtest_output=json`).
   RecordProperty("radial_clearance_m", ::testing::PrintToString(scene.parts().radial_clearance_m));
   RecordProperty("max_penetration_m", ::testing::PrintToString(scene.maxPenetration_m()));
   RecordProperty("contacts_at_end", scene.state().contacts);

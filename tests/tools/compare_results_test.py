@@ -56,6 +56,14 @@ class CompareResults(unittest.TestCase):
         self.assertEqual(r.returncode, 1)
         self.assertIn("only in", r.stdout)
 
+    def test_an_edited_scene_file_matches_only_when_its_text_is_ignored(self):
+        before = make_db([(dict(A, scene_sha="aaaa"), "v1", 0.001, 1.0)])
+        after = make_db([(dict(A, scene_sha="bbbb"), "v2", 0.001, 1.0)])
+        self.assertEqual(run(before, after).returncode, 1)
+        r = run(before, after, "--ignore-scene-text")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("1 episodes in both, 0 differences", r.stdout)
+
     def test_a_bad_file_is_a_usage_error(self):
         r = run("/nonexistent/a.db", "/nonexistent/b.db")
         self.assertEqual(r.returncode, 2)

@@ -1,5 +1,5 @@
 // One episode: a scene, a controller, a time limit; a result with an outcome class
-// and the metrics of the README. An episode is a pure function of its options
+// and the metrics of docs/scenes.md. An episode is a pure function of its options
 // (deterministic for a fixed seed); a NaN or a blow-up is an outcome, not a crash.
 #pragma once
 
@@ -26,7 +26,7 @@ struct EpisodeOptions {
   bool has_offset = false;
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();
   double time_limit_s = 10.0;
-  double settle_s = 0.5;               // seating phase before the controller starts (README)
+  double settle_s = 0.5;               // seating phase before the controller starts (docs/scenes.md)
   double settle_push_N = 20.0;
   double budget_us = 1000.0;           // controller-update budget: cycles over it are counted
   double max_duration_s = 600.0;       // bound of time_limit_s and settle_s (ranges.h); not part of the key

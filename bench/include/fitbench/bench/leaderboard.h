@@ -1,6 +1,6 @@
 // Aggregates of stored episodes: the Wilson score interval, leaderboard rows per
 // scene, fit and controller, the Markdown leaderboard, and the nightly baseline
-// comparison (README "Leaderboards" and "Nightly use").
+// comparison (docs/suites.md, "Leaderboard" and "Nightly use").
 #pragma once
 
 #include <string>

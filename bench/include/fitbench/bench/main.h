@@ -1,7 +1,7 @@
 // fitbench's command-line entry point, for programs of one's own: register the
 // controllers (ControllerRegistry::instance().add, controllers/controller.h),
 // then hand over to the CLI, so that `./my_fitbench run my_suite.yaml` runs them
-// next to the zoo (README, "Adding a controller"):
+// next to the zoo (docs/controllers.md, "Adding a controller"):
 //
 //   int main(int argc, char** argv) {
 //     my::registerControllers();

@@ -1,4 +1,4 @@
-// Outcome classification of an episode from its per-cycle samples (README:
+// Outcome classification of an episode from its per-cycle samples (docs/scenes.md,
 // "Outcomes"). Pure and separate from the simulation so it is tested on
 // synthetic traces. Checked in this order each cycle: sim_fault, estop,
 // inserted, stuck; an episode that reaches its time limit is a timeout. For a

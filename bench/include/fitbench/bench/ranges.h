@@ -1,6 +1,6 @@
 // The accepted range of every numeric episode option, in one table: suites, the
 // CLI and resolveEpisode check against it, and `fitbench ranges` prints it (the
-// README's table is that output). A value outside throws RangeError naming the
+// docs/reliability.md's table is that output). A value outside throws RangeError naming the
 // field, the value and the range.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The results database (SQLite, README "Results database"): one row per episode,
+// The results database (SQLite, docs/suites.md, "Database"): one row per episode,
 // keyed by the hash of its full configuration and the code version, with a JSON
 // copy of the configuration, every metric as a column and timestamps. Each row is
 // written in its own transaction, so an interrupted run keeps every finished

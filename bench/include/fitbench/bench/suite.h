@@ -1,6 +1,7 @@
-// Suites: YAML files listing episodes and cartesian-product sweeps (README,
-// "Suites"). Loading expands and validates every episode before anything runs;
-// any error throws SuiteError with "FILE:LINE: field: message".
+// Suites: YAML files listing episodes and cartesian-product sweeps
+// (docs/suites.md), read by the YAML reader (scenes/yaml_reader.h). Loading
+// expands and validates every episode before anything runs; any error throws
+// SuiteError with "FILE:LINE: field: message".
 #pragma once
 
 #include <stdexcept>

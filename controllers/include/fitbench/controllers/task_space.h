@@ -17,7 +17,7 @@
 // A TaskSpaceLaw maps a TaskState to a task wrench; TaskSpaceController is a law
 // on the layer. The laws of the zoo (zero_wrench.h, impedance.h, admittance.h,
 // hybrid.h, spiral_search.h, passivity_control.h) are all TaskSpaceLaws, so a
-// user's law is one class and a registration (README, "Adding a controller").
+// user's law is one class and a registration (docs/controllers.md, "Adding a controller").
 #pragma once
 
 #include <memory>

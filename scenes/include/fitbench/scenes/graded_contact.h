@@ -1,6 +1,6 @@
 // Contact generation for tolerance-graded part pairs inside Bullet.
 //
-// Bullet's stock shapes cannot hold an H7/h6 fit (README, "Against stock Bullet":
+// Bullet's stock shapes cannot hold an H7/h6 fit (docs/why-graded-contact.md:
 // 18-38 µm of wall penetration against an 8.5 µm clearance), so graded parts
 // get a collision shape of their own (GradedPartShape, Bullet's reserved
 // CUSTOM_CONCAVE_SHAPE_TYPE) and a collision algorithm registered with the
@@ -43,7 +43,7 @@ struct ContactSettings {
   // Farthest-point selection score: spread minus depth_weight × distance, so a
   // contact 10 µm nearer counts like one 1 mm farther from those chosen.
   double depth_weight = 100.0;
-  double friction = 0.57;     // steel on steel, dry (kinetic), see README
+  double friction = 0.57;     // steel on steel, dry (kinetic), docs/contact.md
   double restitution = 0.0;
 };
 

@@ -29,15 +29,15 @@ struct ScrewDrive {
   bool enabled = false;
   double turns = 3.0;
   double rate_rad_s = 2 * M_PI;    // 60 rpm (ours: a slow thread-start speed)
-  double torque_limit_Nm = 0.1;    // 12x the free run-down torque of M6 measured here (README)
+  double torque_limit_Nm = 0.1;    // 12x the free run-down torque of M6 measured here (docs/scenes.md)
   ThreadingLimits limits;
 };
 
 struct PegInHoleConfig {
   PegInHoleConfig() {
-    sim.loop.substeps = 1;         // 1 ms physics steps: see README, contact settings
+    sim.loop.substeps = 1;         // 1 ms physics steps: docs/contact.md, "Faster settings"
     sim.solver.iterations = 30;
-    sim.solver.erp = 0.5;          // measured: halves interference penetration vs 0.2 (README)
+    sim.solver.erp = 0.5;          // measured: halves interference penetration vs 0.2 (docs/contact.md)
   }
   SimulationConfig sim;
   meshes::PartPairSpec parts;
@@ -47,7 +47,7 @@ struct PegInHoleConfig {
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();   // initial lateral tip offset (world x, y)
   Eigen::Vector2d misalign_rad = Eigen::Vector2d::Zero();  // initial tilt about world x, y
   double yaw_rad = 0;               // initial rotation of the part about its own axis
-  // The seating phase's driver (README, "Start of an episode"): the scripted stiff
+  // The seating phase's driver (docs/scenes.md, "Start of an episode"): the scripted stiff
   // hold (rigid joints), or an impedance hold of the start pose feeding the push
   // (the task-space layer: x, y and the rotations on hold), which flexible joints
   // need and which hands over once both chamfers are passed; auto picks by the joints.

@@ -23,7 +23,7 @@ struct SolverSettings {
   double residual_threshold = 1e-12;  // [(N s)^2] early exit of the solver iterations
   // Set up contact rows between a multibody link and a static object from six
   // per-link unit responses instead of Bullet's per-row chain walks (same rows,
-  // README "Peg-in-hole"); false: Bullet's own set-up.
+  // docs/contact.md, "Contact rows"); false: Bullet's own set-up.
   bool fast_contact_rows = true;
 };
 
