@@ -12,6 +12,7 @@ add_library(fitbench_scenes
   src/graded_contact.cpp
   src/ik.cpp
   src/peg_in_hole.cpp
+  src/mating_pair.cpp
   src/scene_file.cpp
   src/scene_ranges.cpp
   src/yaml_reader.cpp

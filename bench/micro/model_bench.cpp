@@ -58,7 +58,7 @@ void TaskSpaceInertia(benchmark::State& state) {
   std::size_t k = 0;
   for (auto _ : state) {
     const auto& m = models[k & 63];
-    const controllers::Matrix6 L = controllers::taskSpaceInertia(m.M, m.J);
+    const Matrix6 L = controllers::taskSpaceInertia(m.M, m.J);
     benchmark::DoNotOptimize(L.data());
     ++k;
   }

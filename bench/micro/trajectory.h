@@ -16,8 +16,8 @@ namespace fitbench::micro {
 inline std::string pandaUrdf() { return std::string(FITBENCH_DATA_DIR) + "/scenes/robots/panda_ft.urdf"; }
 
 struct State {
-  controllers::Vector7 q, qd;
-  controllers::Vector6 F_ext_S;
+  Vector7 q, qd;
+  Vector6 F_ext_S;
 };
 
 // 1024 samples at 1 kHz of a smooth motion around the peg-in-hole start pose:
@@ -25,7 +25,7 @@ struct State {
 inline const std::vector<State>& trajectory() {
   static const std::vector<State> states = [] {
     std::vector<State> s(1024);
-    const controllers::Vector7 q0 = (controllers::Vector7() << -2.136, 0.2, 0, -2.0, 0, 2.2, -1.35).finished();
+    const Vector7 q0 = (Vector7() << -2.136, 0.2, 0, -2.0, 0, 2.2, -1.35).finished();
     Rng rng(5);
     double f[7], ph[7];
     for (int i = 0; i < 7; ++i) {
@@ -49,10 +49,10 @@ inline const std::vector<State>& trajectory() {
 // The recursive model's quantities at the first 64 states, computed once, for
 // benchmarks of stages that take them as inputs (Λ, the law, the null space).
 struct ModelSample {
-  controllers::Matrix7 M;
-  controllers::Jacobian J;
-  controllers::Matrix6 Lambda;
-  Eigen::Matrix<double, controllers::kNumJoints, 6> Minv_Jt;
+  Matrix7 M;
+  Jacobian J;
+  Matrix6 Lambda;
+  Eigen::Matrix<double, kNumJoints, 6> Minv_Jt;
 };
 inline const std::vector<ModelSample>& modelSamples() {
   static const std::vector<ModelSample> samples = [] {

@@ -135,27 +135,12 @@ int printFit(const std::string& designation, double nominal_mm, bool json) {
 
 int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, const std::vector<std::string>& formats,
                 const std::string& thread, const std::string& connector) {
-  meshes::PartPair pp;
-  meshes::ThreadedPair tp;
-  meshes::ConnectorPair cp;
   if (!thread.empty() && !connector.empty()) throw UsageError("--thread and --connector exclude each other");
-  try {
-    if (!thread.empty())
-      tp = meshes::makeThreadedPair(thread);
-    else if (!connector.empty())
-      cp = meshes::makeConnectorPair(connector);
-    else
-      pp = meshes::makePartPair(spec);
-  } catch (const std::exception& e) {
-    throw UsageError(e.what());
-  }
-  const meshes::Part* first = !thread.empty() ? tp.screw.get() : !connector.empty() ? cp.plug.get() : pp.peg.get();
-  const meshes::Part* second = !thread.empty() ? tp.nut.get() : !connector.empty() ? cp.receptacle.get() : pp.block.get();
-  const char* first_name = !thread.empty() ? "screw" : !connector.empty() ? "plug" : "peg";
-  const char* second_name = !thread.empty() ? "nut" : !connector.empty() ? "receptacle" : "block";
   for (const auto& f : formats)
     if (f != "stl" && f != "obj" && f != "glb")
       throw UsageError("--format: unknown mesh format '" + f + "' (expected stl, obj or glb)");
+  const auto pair = scenes::makeMatingPair(spec, connector, thread);
+  const scenes::MatingParts parts = pair->build();
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create directory: " + ec.message());
@@ -165,56 +150,26 @@ int writeMeshes(const std::string& out_dir, const meshes::PartPairSpec& spec, co
     const char* ext;
   };
   const Fmt known[] = {{"stl", "stlb", ".stl"}, {"obj", "obj", ".obj"}, {"glb", "glb2", ".glb"}};
-  std::string files;
+  std::string files, listed;
   for (const auto& f : formats) {
     const Fmt* fmt = nullptr;
     for (const auto& k : known)
       if (f == k.name) fmt = &k;
-    for (const auto& [name, part] : {std::pair{first_name, first}, std::pair{second_name, second}}) {
-      const std::string file = std::string(name) + fmt->ext;
+    for (const auto& [name, part] : {std::pair{pair->partName(), parts.part.get()}, std::pair{pair->holderName(), parts.holder.get()}}) {
+      const std::string file = name + fmt->ext;
       meshes::exportMesh(part->mesh(), (std::filesystem::path(out_dir) / file).string(), fmt->assimp_id, name);
-      files += std::string(files.empty() ? "" : ", ") + "\"" + file + "\"";
+      files += (files.empty() ? "[" : ", ") + jsonString(file);
+      listed += (listed.empty() ? "" : ", ") + file;
     }
   }
+  JsonObject m;
+  m.add("units", "m");
+  pair->describe(parts, m);
+  m.addRaw("files", files + "]");
   const std::string manifest = (std::filesystem::path(out_dir) / "manifest.json").string();
-  std::ofstream m(manifest);
-  if (!m) throw std::runtime_error(manifest + ": cannot write");
-  if (!connector.empty()) {
-    m << "{\"units\": \"m\", \"connector\": \"" << connector << "\", \"mating_depth_m\": "
-      << num(cp.mating_depth_m) << ", \"lateral_clearance_m\": " << num(cp.side_clearance_m)
-      << ", \"plug_triangles\": " << first->mesh().triangles.size()
-      << ", \"receptacle_triangles\": " << second->mesh().triangles.size() << ", \"files\": [" << files << "]}\n";
-    std::printf("wrote %s and %s\n", files.c_str(), manifest.c_str());
-    return 0;
-  }
-  if (!thread.empty()) {
-    const auto& d = tp.diameters;
-    m << "{\"units\": \"m\", \"thread\": \"" << thread << "\", \"pitch_m\": " << num(tp.pitch_m)
-      << ", \"classes\": \"6g/6H\",\n \"screw\": {\"major_m\": " << num(1e-3 * d.screw_major)
-      << ", \"pitch_diameter_m\": " << num(1e-3 * d.screw_pitch) << ", \"root_m\": " << num(1e-3 * d.screw_root)
-      << ", \"triangles\": " << tp.screw->mesh().triangles.size() << "},\n \"nut\": {\"minor_m\": "
-      << num(1e-3 * d.nut_minor) << ", \"pitch_diameter_m\": " << num(1e-3 * d.nut_pitch)
-      << ", \"root_m\": " << num(1e-3 * d.nut_root) << ", \"triangles\": " << tp.nut->mesh().triangles.size()
-      << "},\n \"flank_clearance_m\": " << num(tp.flank_clearance_m)
-      << ", \"tessellation_error_m\": " << num(tp.nut->tessellationError_m()) << ", \"files\": [" << files << "]}\n";
-    std::printf("wrote %s and %s\n", files.c_str(), manifest.c_str());
-    return 0;
-  }
-  const auto& pg = pp.peg_geometry;
-  const auto& hg = pp.hole_geometry;
-  m << "{\"units\": \"m\", \"shape\": \"" << (spec.shape == meshes::PairShape::kRound ? "round" : "square")
-    << "\", \"fit\": \"" << spec.fit << "\", \"nominal_mm\": " << num(spec.nominal_mm) << ", \"realization\": \""
-    << meshes::toString(spec.realization) << "\", \"seed\": " << spec.seed << ",\n"
-    << " \"peg\": {\"size_m\": " << num(pg.size_m) << ", \"length_m\": " << num(pg.length_m)
-    << ", \"chamfer_m\": " << num(pg.chamfer_m) << ", \"triangles\": " << pp.peg->mesh().triangles.size() << "},\n"
-    << " \"block\": {\"hole_size_m\": " << num(hg.size_m) << ", \"depth_m\": " << num(hg.depth_m)
-    << ", \"chamfer_m\": " << num(hg.chamfer_m) << ", \"width_m\": " << num(hg.block_width_m)
-    << ", \"height_m\": " << num(hg.block_height_m) << ", \"triangles\": " << pp.block->mesh().triangles.size()
-    << "},\n"
-    << " \"radial_clearance_m\": " << num(pp.radial_clearance_m)
-    << ", \"tessellation_error_m\": " << num(std::max(pp.peg->tessellationError_m(), pp.block->tessellationError_m()))
-    << ", \"files\": [" << files << "]}\n";
-  std::printf("wrote %s and %s\n", files.c_str(), manifest.c_str());
+  std::ofstream out(manifest);
+  if (!(out << m.str() << "\n")) throw std::runtime_error(manifest + ": cannot write");
+  std::printf("wrote %s and %s\n", listed.c_str(), manifest.c_str());
   return 0;
 }
 

@@ -11,7 +11,7 @@
 #include <map>
 #include <set>
 
-#include "fitbench/bench/json.h"
+#include "fitbench/common/json.h"
 #include "fitbench/bench/leaderboard.h"
 #include "fitbench/bench/runner.h"
 #include "fitbench/scenes/scene_file.h"

@@ -13,7 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "fitbench/bench/json.h"
+#include "fitbench/common/json.h"
 #include "fitbench/bench/stats.h"
 #include "fitbench/meshes/iso286.h"
 #include "fitbench/meshes/thread.h"
@@ -25,10 +25,6 @@
 
 namespace fitbench::bench {
 
-using controllers::Matrix3;
-using controllers::Vector3;
-using controllers::Vector6;
-using controllers::Vector7;
 
 namespace {
 
@@ -56,7 +52,7 @@ std::string canonicalYaml(const std::string& text) {
 
 scenes::PegInHoleConfig sceneConfig(const EpisodeOptions& opt, const std::string& path) {
   scenes::PegInHoleConfig cfg = scenes::loadPegInHoleScene(path, opt.set);
-  if (cfg.connector.empty() && cfg.thread.empty()) {  // connectors and threads are nominal: no fit, size or realization
+  if (scenes::makeMatingPair(cfg.parts, cfg.connector, cfg.thread)->gradedByFit()) {  // others are nominal
     if (!opt.fit.empty()) cfg.parts.fit = opt.fit;
     if (opt.diameter_mm > 0) cfg.parts.nominal_mm = opt.diameter_mm;
     if (!opt.realization.empty()) cfg.parts.realization = meshes::parseRealization(opt.realization);
@@ -97,20 +93,12 @@ ResolvedEpisode resolveEpisode(const EpisodeOptions& in) {
   for (double w : {o.misalign_rad.x(), o.misalign_rad.y()}) checkRange("misalign_rad", w);
   for (double d : {o.offset_m.x(), o.offset_m.y()}) checkRange("offset_m", d);
   const scenes::PegInHoleConfig cfg = sceneConfig(o, r.scene_path);  // throws naming the scene field
-  if (!cfg.thread.empty()) {  // ISO 261 thread: its name and nominal diameter
-    o.fit = cfg.thread;
-    o.diameter_mm = meshes::metricCoarseThread(cfg.thread).d_mm;
-    o.realization = "nominal";
-  } else if (cfg.connector.empty()) {
-    meshes::evaluateFit(cfg.parts.fit, cfg.parts.nominal_mm);  // throws naming the fit
-    o.fit = cfg.parts.fit;
-    o.diameter_mm = cfg.parts.nominal_mm;
-    o.realization = meshes::toString(cfg.parts.realization);
-  } else {  // keyed connectors have nominal geometry, no ISO 286 fit
-    o.fit = cfg.connector;
-    o.diameter_mm = 0;
-    o.realization = "nominal";
-  }
+  // The pair names what the episode records: a fit (throws naming it), a
+  // connector's or a thread's name; the size; the realization or "nominal".
+  const auto pair = scenes::makeMatingPair(cfg.parts, cfg.connector, cfg.thread);
+  o.fit = pair->fitName();
+  o.diameter_mm = pair->nominal_mm();
+  o.realization = pair->realizationName();
   o.misalign_rad = cfg.misalign_rad;
   o.offset_m = cfg.offset_m;
   o.has_misalign = o.has_offset = true;
@@ -251,7 +239,7 @@ EpisodeResult runEpisode(const EpisodeOptions& in) {
     // seated), under the same feed the controllers apply. (A screw cannot slide
     // in: the spindle is locked, the thread holds it.)
     const double seated_m = scene.parts().peg_geometry.chamfer_m + scene.parts().hole_geometry.chamfer_m;
-    const bool hand_over = cfg.impedanceSeating() && cfg.thread.empty();
+    const bool hand_over = cfg.impedanceSeating() && scene.pair().slidesWhenSeated();
     long k = 0;
     while (k < ns && !(hand_over && scene.state().depth_m >= seated_m)) {
       scene.cycle(*settle);
@@ -271,9 +259,8 @@ EpisodeResult runEpisode(const EpisodeOptions& in) {
   std::optional<scenes::ThreadingMonitor> monitor;
   bool spun_up = false;
   if (drive.enabled) {
-    const double pitch_m = meshes::metricCoarseThread(cfg.thread).P_mm * 1e-3;
     // A right-hand thread goes in turning clockwise seen from above: negative twist.
-    monitor.emplace(pitch_m, drive.rate_rad_s > 0 ? -1.0 : 1.0, drive.limits);
+    monitor.emplace(scene.pair().pitch_m(), drive.rate_rad_s > 0 ? -1.0 : 1.0, drive.limits);
     monitor->reset(scene.state().depth_m, scene.state().twist_rad);
     arm.setSpindleCommand(drive.rate_rad_s, drive.torque_limit_Nm);
   }

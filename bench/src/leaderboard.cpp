@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "fitbench/bench/json.h"
+#include "fitbench/common/json.h"
 
 namespace fitbench::bench {
 

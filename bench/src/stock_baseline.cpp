@@ -63,10 +63,10 @@ Outcome run(bool stock, double dt, int wedges) {
     peg_shape = cyl.get();
     keep.push_back(std::move(cyl));
   } else {
-    keep.push_back(std::make_unique<scenes::GradedPartShape>(block, controllers::Isometry3::Identity(), cs));
+    keep.push_back(std::make_unique<scenes::GradedPartShape>(block, Isometry3::Identity(), cs));
     block_shape = keep.back().get();
-    controllers::Isometry3 X_CP = controllers::Isometry3::Identity();
-    X_CP.translation() = controllers::Vector3(0, 0, -L / 2);
+    Isometry3 X_CP = Isometry3::Identity();
+    X_CP.translation() = Vector3(0, 0, -L / 2);
     keep.push_back(std::make_unique<scenes::GradedPartShape>(peg, X_CP, cs));
     peg_shape = keep.back().get();
   }
@@ -98,16 +98,16 @@ Outcome run(bool stock, double dt, int wedges) {
     body.applyTorque(btVector3(0.02 * axis.y(), -0.02 * (axis.x() - 0.02), 0));
     pw.step(dt);
     if (k % 10 == 0) {
-      controllers::Isometry3 X_WP = controllers::Isometry3::Identity();
+      Isometry3 X_WP = Isometry3::Identity();
       const btMatrix3x3& B = body.getWorldTransform().getBasis();
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) X_WP.linear()(i, j) = B[i][j];
       const btVector3 o = body.getWorldTransform().getOrigin();
-      X_WP.translation() = controllers::Vector3(o.x(), o.y(), o.z()) + X_WP.linear() * controllers::Vector3(0, 0, -L / 2);
+      X_WP.translation() = Vector3(o.x(), o.y(), o.z()) + X_WP.linear() * Vector3(0, 0, -L / 2);
       depth = -X_WP.translation().z();
       // Wall penetration only (below the chamfer, above the floor region).
       for (const auto& s : probe) {
-        const controllers::Vector3 q = X_WP * s.p;
+        const Vector3 q = X_WP * s.p;
         if (q.z() > -D + 1e-3 && q.z() < -1e-3) max_pen = std::max(max_pen, -block->signedDistance(q));
       }
     }

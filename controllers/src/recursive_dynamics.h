@@ -14,7 +14,7 @@
 
 #include <kdl/chain.hpp>
 
-#include "fitbench/controllers/types.h"
+#include "fitbench/common/types.h"
 
 namespace fitbench::controllers::detail {
 

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   fc::ControllerInput in;
   in.q_rad << 0, -0.3, 0, -2.2, 0, 2.0, 0.785;
   ctrl->reset(in);
-  fc::Vector7 tau;
+  fitbench::Vector7 tau;
   for (int k = 1; k <= 100; ++k) {
     in.t_s = k * 1e-3;
     if (ctrl->update(in, tau) != fc::UpdateStatus::kOk || !tau.allFinite()) return 1;

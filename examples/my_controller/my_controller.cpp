@@ -4,7 +4,7 @@
 
 namespace my {
 
-using fitbench::controllers::Vector6;
+using fitbench::Vector6;
 
 const Vector6& RampedFeedLaw::step(const fitbench::controllers::TaskState& s) noexcept {
   feed_now_ = std::min(s.t_s / cfg_.ramp_s, 1.0) * cfg_.feed;

@@ -9,9 +9,9 @@
 namespace my {
 
 struct RampedFeedConfig {
-  fitbench::controllers::Vector6 stiffness = (fitbench::controllers::Vector6() << 150, 150, 0, 10, 10, 10).finished();
-  fitbench::controllers::Vector6 damping = (fitbench::controllers::Vector6() << 25, 25, 25, 6, 6, 6).finished();
-  fitbench::controllers::Vector6 feed = (fitbench::controllers::Vector6() << 0, 0, -20, 0, 0, 0).finished();
+  fitbench::Vector6 stiffness = (fitbench::Vector6() << 150, 150, 0, 10, 10, 10).finished();
+  fitbench::Vector6 damping = (fitbench::Vector6() << 25, 25, 25, 6, 6, 6).finished();
+  fitbench::Vector6 feed = (fitbench::Vector6() << 0, 0, -20, 0, 0, 0).finished();
   double ramp_s = 0.5;
 };
 
@@ -19,13 +19,13 @@ class RampedFeedLaw final : public fitbench::controllers::TaskSpaceLaw {
  public:
   explicit RampedFeedLaw(const RampedFeedConfig& c) : cfg_(c) {}
   void reset(const fitbench::controllers::TaskState&) override {}
-  const fitbench::controllers::Vector6& step(const fitbench::controllers::TaskState& s) noexcept override;
-  const fitbench::controllers::Vector6& sourceWrench() const override { return feed_now_; }
+  const fitbench::Vector6& step(const fitbench::controllers::TaskState& s) noexcept override;
+  const fitbench::Vector6& sourceWrench() const override { return feed_now_; }
 
  private:
   RampedFeedConfig cfg_;
-  fitbench::controllers::Vector6 F_ = fitbench::controllers::Vector6::Zero();
-  fitbench::controllers::Vector6 feed_now_ = fitbench::controllers::Vector6::Zero();
+  fitbench::Vector6 F_ = fitbench::Vector6::Zero();
+  fitbench::Vector6 feed_now_ = fitbench::Vector6::Zero();
 };
 
 // Adds "ramped_feed" to fitbench's controller registry.

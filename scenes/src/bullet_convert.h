@@ -3,7 +3,7 @@
 
 #include <LinearMath/btTransform.h>
 
-#include "fitbench/controllers/types.h"
+#include "fitbench/common/types.h"
 
 namespace fitbench::scenes {
 

@@ -14,8 +14,6 @@
 
 namespace fitbench::scenes {
 
-using controllers::Isometry3;
-using controllers::Vector3;
 
 namespace {
 thread_local ContactStats g_stats;

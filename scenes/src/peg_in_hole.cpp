@@ -5,8 +5,6 @@
 #include <stdexcept>
 
 #include "bullet_convert.h"
-#include "fitbench/meshes/connector.h"
-#include "fitbench/meshes/thread.h"
 #include "fitbench/scenes/ik.h"
 #include "fitbench/scenes/force_elements.h"
 
@@ -17,63 +15,28 @@ PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) 
     throw std::invalid_argument("approach_m must be above the floor of the hole (> -hole_depth_m)");
   if (!(config.peg_density_kg_m3 > 0.0)) throw std::invalid_argument("peg_density_kg_m3 must be > 0");
   if (config.penetration_every < 1) throw std::invalid_argument("penetration_every must be >= 1");
+  pair_ = makeMatingPair(config.parts, config.connector, config.thread, config.latch);
   if (config.drive.enabled) {
-    if (config.thread.empty() || !config.sim.arm.spindle.enabled)
+    if (!pair_->driven() || !config.sim.arm.spindle.enabled)
       throw std::invalid_argument("drive needs parts.thread and an enabled spindle");
     if (!(config.drive.turns > 0) || !std::isfinite(config.drive.rate_rad_s) || config.drive.rate_rad_s == 0 ||
         !(config.drive.torque_limit_Nm > 0))
       throw std::invalid_argument("drive: turns and torque_limit_Nm must be > 0, rate_rad_s non-zero");
   }
-  // A screw or plug plays the peg: its length from its bounds, the nut's height
-  // or the mating depth as the hole's depth, no chamfers of the round pair.
-  auto adopt = [&](std::unique_ptr<meshes::Part> peg, std::unique_ptr<meshes::Part> block, double peg_size_m,
-                   double hole_size_m, double depth_m, double clearance_m) {
-    peg_ = std::shared_ptr<const meshes::Part>(std::move(peg));
-    block_ = std::shared_ptr<const meshes::Part>(std::move(block));
-    parts_.spec = config.parts;
-    parts_.peg_geometry.size_m = peg_size_m;
-    parts_.peg_geometry.length_m = peg_->bounds().max().z();
-    parts_.hole_geometry.size_m = hole_size_m;
-    parts_.hole_geometry.depth_m = depth_m;
-    parts_.hole_geometry.chamfer_m = 0;
-    parts_.peg_geometry.chamfer_m = 0;
-    parts_.radial_clearance_m = clearance_m;
-  };
-  if (!config.thread.empty()) {
-    meshes::ThreadedPair tp = meshes::makeThreadedPair(config.thread);
-    const double depth_m = -tp.nut->bounds().min().z();
-    adopt(std::move(tp.screw), std::move(tp.nut), tp.diameters.screw_major * 1e-3, tp.diameters.nut_root * 1e-3,
-          depth_m, tp.pitch_radial_clearance_m);
-  } else if (!config.connector.empty()) {
-    // The plug's size from its bounds, the smallest side gap as the clearance.
-    meshes::ConnectorPair cp = meshes::makeConnectorPair(config.connector);
-    max_insertion_force_N_ = cp.max_insertion_force_N;
-    if (cp.latch.present && config.latch) latch_ = std::make_unique<SpringLatch>(cp.latch, config.contact.friction);
-    const double size_m = cp.plug->bounds().sizes().head<2>().maxCoeff();
-    adopt(std::move(cp.plug), std::move(cp.receptacle), size_m, size_m + 2 * cp.side_clearance_m, cp.mating_depth_m,
-          cp.side_clearance_m);
-  } else {
-    parts_ = meshes::makePartPair(config.parts);
-    peg_ = std::shared_ptr<const meshes::Part>(std::move(parts_.peg));
-    block_ = std::shared_ptr<const meshes::Part>(std::move(parts_.block));
-  }
+  MatingParts built = pair_->build();
+  max_insertion_force_N_ = pair_->maxInsertionForce_N();
+  latch_ = pair_->makeLatch(config.contact.friction);
 
-  // Peg mass properties: volume and centroid from its mesh (error below 1e-6
-  // relative), inertia as a solid cylinder or square prism of its size.
-  const meshes::TriangleMesh peg_mesh = peg_->mesh();
+  // Part mass properties: volume and centroid from its mesh (error below 1e-6
+  // relative), the inertia the pair gives for that mass.
+  const meshes::TriangleMesh peg_mesh = built.part->mesh();
   peg_mass_ = config.peg_density_kg_m3 * peg_mesh.volume();
   const Vector3 com_P = peg_mesh.centroid();
-  const double a = parts_.peg_geometry.size_m / 2, L = parts_.peg_geometry.length_m;
-  const bool square = config.parts.shape == meshes::PairShape::kSquare || !config.connector.empty();
-  const double axial = square ? peg_mass_ * (2 * a) * (2 * a) / 6 : peg_mass_ * a * a / 2;
-  const double transverse = square ? peg_mass_ * ((2 * a) * (2 * a) + L * L) / 12 : peg_mass_ * (3 * a * a + L * L) / 12;
-  Matrix3 I_P = Eigen::Vector3d(transverse, transverse, axial).asDiagonal();
-  if (!config.connector.empty()) {  // a box of the plug's bounds
-    const Vector3 d = peg_->bounds().sizes();
-    I_P = (peg_mass_ / 12.0 * Vector3(d.y() * d.y() + d.z() * d.z(), d.x() * d.x() + d.z() * d.z(),
-                                       d.x() * d.x() + d.y() * d.y()))
-              .asDiagonal();
-  }
+  const Matrix3 I_P = pair_->inertia(built, peg_mass_);
+  peg_ = std::move(built.part);
+  block_ = std::move(built.holder);
+  parts_ = std::move(built.geometry);
+  const double L = parts_.peg_geometry.length_m;
 
   // Grasp: top of the peg at the TCP, peg axis along the tool's z.
   Isometry3 X_TP = Isometry3::Identity();

@@ -10,7 +10,6 @@
 namespace fitbench::scenes {
 namespace {
 
-using controllers::Matrix7;
 
 SimulationConfig frictionlessConfig() { return testing::idealArmConfig(); }
 

@@ -329,8 +329,6 @@ TEST(CompliantArm, ReadingInMotionConvergesWithTheStep) {
 // and the pinned peg, the drive's delay and lag. Checked: the final force, the
 // frequency of the mode that dominates the contact force, and the time to half
 // the step.
-using controllers::Matrix6;
-using controllers::Matrix7;
 using Vec14 = Eigen::Matrix<double, 14, 1>;
 
 Matrix6 spatialTransform(const Isometry3& X_WE, const Vector3& p_O) {

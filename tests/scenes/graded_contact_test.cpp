@@ -14,8 +14,6 @@
 namespace fitbench::scenes {
 namespace {
 
-using controllers::Isometry3;
-using controllers::Vector3;
 
 using testing::toFcl;
 

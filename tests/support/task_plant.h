@@ -6,7 +6,7 @@
 #include <Eigen/Cholesky>
 #include <functional>
 
-#include "fitbench/controllers/types.h"
+#include "fitbench/common/types.h"
 
 namespace fitbench::controllers::analytic {
 

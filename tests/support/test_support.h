@@ -11,9 +11,9 @@ namespace fitbench::testing {
 inline std::string pandaUrdf() { return std::string(FITBENCH_DATA_DIR) + "/scenes/robots/panda_ft.urdf"; }
 
 // A random configuration inside the joint limits, kept 0.1 rad away from them.
-inline controllers::Vector7 randomConfiguration(Rng& rng, const controllers::JointLimits& lim) {
-  controllers::Vector7 q;
-  for (int i = 0; i < controllers::kNumJoints; ++i) q(i) = rng.uniform(lim.q_min_rad(i) + 0.1, lim.q_max_rad(i) - 0.1);
+inline Vector7 randomConfiguration(Rng& rng, const controllers::JointLimits& lim) {
+  Vector7 q;
+  for (int i = 0; i < kNumJoints; ++i) q(i) = rng.uniform(lim.q_min_rad(i) + 0.1, lim.q_max_rad(i) - 0.1);
   return q;
 }
 

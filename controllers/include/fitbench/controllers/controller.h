@@ -15,7 +15,7 @@
 
 #include "fitbench/controllers/params.h"
 #include "fitbench/controllers/robot_model.h"
-#include "fitbench/controllers/types.h"
+#include "fitbench/common/types.h"
 
 namespace fitbench::controllers {
 

@@ -22,7 +22,7 @@
 #include <memory>
 #include <string>
 
-#include "fitbench/controllers/types.h"
+#include "fitbench/common/types.h"
 
 namespace fitbench::controllers {
 

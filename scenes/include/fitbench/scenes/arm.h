@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "fitbench/controllers/robot_model.h"
-#include "fitbench/controllers/types.h"
+#include "fitbench/common/types.h"
 #include "fitbench/scenes/compliance.h"
 #include "fitbench/scenes/force_element.h"
 #include "fitbench/scenes/graded_contact.h"
@@ -39,12 +39,6 @@ class btCollisionShape;
 
 namespace fitbench::scenes {
 
-using controllers::Isometry3;
-using controllers::kNumJoints;
-using controllers::Matrix3;
-using controllers::Vector3;
-using controllers::Vector6;
-using controllers::Vector7;
 
 // Per-joint friction τ_f = -τ_c sign(q̇) - b q̇, in the simulation only, on the
 // link side (default) or the motor side of a flexible joint

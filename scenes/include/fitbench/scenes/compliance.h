@@ -8,12 +8,10 @@
 #include <array>
 #include <string>
 
-#include "fitbench/controllers/types.h"
+#include "fitbench/common/types.h"
 
 namespace fitbench::scenes {
 
-using controllers::Vector6;
-using controllers::Vector7;
 
 // Torque–torsion curve of a strain-wave gear as Harmonic Drive's catalogues give
 // it: slope K1 up to the torque T1, K2 up to T2, K3 beyond, odd in the torque.

@@ -29,7 +29,7 @@
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 
-#include "fitbench/controllers/types.h"
+#include "fitbench/common/types.h"
 #include "fitbench/meshes/part.h"
 
 namespace fitbench::scenes {
@@ -51,12 +51,12 @@ struct ContactSettings {
 // in the collision object's frame C (for a multibody link, its centre-of-mass frame).
 class GradedPartShape : public btCollisionShape {
  public:
-  GradedPartShape(std::shared_ptr<const meshes::Part> part, const controllers::Isometry3& X_CP,
+  GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP,
                   const ContactSettings& settings);
   ~GradedPartShape() override;
 
   const meshes::Part& part() const { return *part_; }
-  const controllers::Isometry3& X_CP() const { return X_CP_; }
+  const Isometry3& X_CP() const { return X_CP_; }
   const ContactSettings& settings() const { return settings_; }
 
   // Samples in the part frame and the indices of those inside an axis-aligned box
@@ -81,7 +81,7 @@ class GradedPartShape : public btCollisionShape {
   int build(int begin, int end);
 
   std::shared_ptr<const meshes::Part> part_;
-  controllers::Isometry3 X_CP_;
+  Isometry3 X_CP_;
   ContactSettings settings_;
   std::vector<meshes::SurfacePoint> samples_;
   std::vector<Node> nodes_;

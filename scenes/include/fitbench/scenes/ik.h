@@ -9,7 +9,7 @@ namespace fitbench::scenes {
 
 // Joint positions placing the tool centre point at X_BT_desired (base frame).
 // Throws std::runtime_error if no solution within 1e-9 m / 1e-9 rad is found.
-controllers::Vector7 solveIk(const controllers::RobotModel& model, const controllers::Isometry3& X_BT_desired,
-                             const controllers::Vector7& q_seed);
+Vector7 solveIk(const controllers::RobotModel& model, const Isometry3& X_BT_desired,
+                             const Vector7& q_seed);
 
 }  // namespace fitbench::scenes

@@ -12,13 +12,11 @@
 //   back face meets the lip's inner face (penalty `hold_stiffness`, ours).
 #pragma once
 
-#include "fitbench/controllers/types.h"
+#include "fitbench/common/types.h"
 #include "fitbench/meshes/connector.h"
 
 namespace fitbench::scenes {
 
-using controllers::Isometry3;
-using controllers::Vector3;
 
 struct LatchOutput {
   Vector3 f_H = Vector3::Zero();  // force on the plug, receptacle frame H [N]

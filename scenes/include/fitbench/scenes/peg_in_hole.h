@@ -16,6 +16,7 @@
 #include "fitbench/scenes/force_elements.h"
 #include "fitbench/scenes/graded_contact.h"
 #include "fitbench/scenes/latch.h"
+#include "fitbench/scenes/mating_pair.h"
 #include "fitbench/scenes/simulation.h"
 #include "fitbench/scenes/threading_monitor.h"
 
@@ -109,7 +110,8 @@ class PegInHoleScene {
 
   Simulation& sim() { return *sim_; }
   const PegInHoleConfig& config() const { return config_; }
-  const meshes::PartPair& parts() const { return parts_; }
+  const meshes::PartPair& parts() const { return parts_; }  // the pair's geometry (its meshes: the parts)
+  const MatingPair& pair() const { return *pair_; }          // what the pair is and does
   double targetDepth_m() const { return parts_.hole_geometry.depth_m; }  // mating depth for connectors
   // A connector's specified maximum insertion force (0: none or not a connector),
   // and whether it latches (its latch is then a SpringLatch).
@@ -130,6 +132,7 @@ class PegInHoleScene {
   void updateState(bool measure);
 
   PegInHoleConfig config_;
+  std::unique_ptr<MatingPair> pair_;
   meshes::PartPair parts_;
   std::shared_ptr<const meshes::Part> peg_, block_;
   double peg_mass_ = 0;

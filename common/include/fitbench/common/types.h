@@ -1,4 +1,4 @@
-// Fixed-size Eigen types shared by the controllers and the robot model.
+// Fixed-size Eigen types shared by every module (controllers, scenes, bench).
 //
 // Notation (Drake's monogram notation): X_AB is the pose of frame B in frame A,
 // p_AoBo_A the position of B's origin from A's origin expressed in A, F_S a wrench
@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace fitbench::controllers {
+namespace fitbench {
 
 inline constexpr int kNumJoints = 7;
 
@@ -23,4 +23,4 @@ using Matrix7 = Eigen::Matrix<double, kNumJoints, kNumJoints>;
 using Jacobian = Eigen::Matrix<double, 6, kNumJoints>;
 using Isometry3 = Eigen::Isometry3d;
 
-}  // namespace fitbench::controllers
+}  // namespace fitbench
