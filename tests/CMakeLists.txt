@@ -71,3 +71,6 @@ add_test(NAME nightly_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/nightl
 # Results under faults: kills, concurrent writers, full disk, bad files.
 add_test(NAME faults_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/faults_test.sh $<TARGET_FILE:fitbench>)
 set_tests_properties(faults_test PROPERTIES TIMEOUT 600)
+fitbench_test(commands_test bench/commands_test.cpp)
+target_link_libraries(commands_test PRIVATE fitbench::bench)
+fitbench_test(mating_pair_test scenes/mating_pair_test.cpp)

@@ -14,7 +14,14 @@
 #include "fitbench/common/json.h"
 #include "fitbench/bench/leaderboard.h"
 #include "fitbench/bench/runner.h"
+#include "fitbench/bench/stats.h"
+#include "fitbench/common/text.h"
+#include "fitbench/controllers/controller.h"
+#include "fitbench/meshes/iso286.h"
+#include "fitbench/meshes/mesh_io.h"
+#include "fitbench/scenes/mating_pair.h"
 #include "fitbench/scenes/scene_file.h"
+#include "fitbench/scenes/simulation.h"
 
 namespace fitbench::cli {
 
@@ -414,6 +421,184 @@ int report(const std::string& db, const std::string& suite, const std::string& o
   const int rc = std::system(cmd.c_str());
   if (rc != 0) throw std::runtime_error("report: `" + cmd + "` failed (is python3-matplotlib installed? tools/setup.sh installs it)");
   std::printf("report: %s/report.md and %s/report.html\n", out_dir.c_str(), out_dir.c_str());
+  return 0;
+}
+
+// The model and part commands (demo, controllers, fit, mesh, episode).
+
+namespace {
+Eigen::Vector2d pair(const std::string& text, const std::string& option) {
+  double a, b;
+  char comma, rest;
+  std::istringstream in(text);
+  if (!(in >> a >> comma >> b) || comma != ',' || (in >> rest) || !std::isfinite(a) || !std::isfinite(b))
+    throw UsageError(option + ": expected two numbers A,B, got '" + text + "'");
+  return {a, b};
+}
+}  // namespace
+
+// "key=v1,v2,..." or "key=text" into Params.
+controllers::Params parseParams(const std::vector<std::string>& items) {
+  controllers::Params p;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("--param '" + item + "': expected KEY=VALUE");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    std::vector<double> numbers;
+    bool numeric = !value.empty();
+    std::size_t start = 0;
+    while (numeric && start <= value.size()) {
+      const std::size_t end = std::min(value.find(',', start), value.size());
+      const std::string tok = value.substr(start, end - start);
+      char* stop = nullptr;
+      const double x = std::strtod(tok.c_str(), &stop);
+      if (tok.empty() || *stop != '\0') numeric = false;
+      numbers.push_back(x);
+      start = end + 1;
+    }
+    if (numeric)
+      p.set(key, numbers);
+    else
+      p.setString(key, value);
+  }
+  return p;
+}
+
+int demo(const std::string& controller_name, const controllers::Params& params, double duration_s, int substeps,
+         const std::string& urdf, bool friction) {
+  scenes::SimulationConfig cfg;
+  cfg.arm.urdf_path = urdf;
+  cfg.arm.friction.enabled = friction;
+  cfg.loop.substeps = substeps;
+  scenes::Simulation sim(cfg);
+  const std::unique_ptr<controllers::Controller> ctrl =
+      controllers::ControllerRegistry::instance().create(controller_name, params, sim.controllerModel(), cfg.loop.period_s);
+  const Eigen::Isometry3d X0 = sim.arm().linkPose(cfg.arm.tool_link);
+  const Eigen::Vector3d p0 = X0.translation();
+  sim.start(*ctrl);
+  const long n = static_cast<long>(duration_s / cfg.loop.period_s + 0.5);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < n; ++k)
+    if (sim.cycle(*ctrl) != controllers::UpdateStatus::kOk) throw std::runtime_error("controller update failed");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Eigen::Isometry3d X1 = sim.arm().linkPose(cfg.arm.tool_link);
+  const Eigen::Vector3d p1 = X1.translation();
+  const auto& lat = sim.updateLatencies_us();
+  std::printf("demo: %s, arm in free space, %.1f s at 1 kHz, %d physics substeps per cycle\n",
+              controller_name.c_str(), sim.time_s(), substeps);
+  std::printf("  tool drift            %.3e m, %.3e rad\n", (p1 - p0).norm(),
+              Eigen::AngleAxisd(X1.linear() * X0.linear().transpose()).angle());
+  std::printf("  F/T reading (comp.)   |F| = %.3e N\n", sim.sense().F_ext_S.head<3>().norm());
+  std::printf("  wall time             %.3f s, real-time factor %.1f\n", wall, sim.time_s() / wall);
+  std::printf("  update latency        p50 %.2f us, p99 %.2f us, max %.2f us, over 1 ms: %ld\n",
+              bench::percentile(lat, 0.5), bench::percentile(lat, 0.99), lat.empty() ? 0.0 : *std::max_element(lat.begin(), lat.end()),
+              static_cast<long>(std::count_if(lat.begin(), lat.end(), [](float x) { return x > 1000.0f; })));
+  return 0;
+}
+
+// Shortest text for a number: 20, 6.5, -13 (and never "-0").
+std::string numberText(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", x + 0.0);
+  return buf;
+}
+
+int fit(const std::string& designation, double nominal_mm, bool json) {
+  const meshes::Fit f = meshes::evaluateFit(designation, nominal_mm);
+  if (json) {
+    std::printf(
+        "{\"designation\": \"%s\", \"nominal_mm\": %s, \"hole_um\": {\"lower\": %s, \"upper\": %s}, "
+        "\"shaft_um\": {\"lower\": %s, \"upper\": %s}, \"clearance_um\": {\"min\": %s, \"max\": %s}, "
+        "\"kind\": \"%s\"}\n",
+        f.designation.c_str(), numberText(f.nominal_mm).c_str(), numberText(f.hole_um.lower_um).c_str(),
+        numberText(f.hole_um.upper_um).c_str(), numberText(f.shaft_um.lower_um).c_str(), numberText(f.shaft_um.upper_um).c_str(),
+        numberText(f.min_clearance_um).c_str(), numberText(f.max_clearance_um).c_str(), meshes::toString(f.kind));
+    return 0;
+  }
+  std::printf("%s at %s mm (ISO 286)\n", f.designation.c_str(), numberText(f.nominal_mm).c_str());
+  std::printf("  hole  %-5s %8s .. %8s um\n", f.hole.str().c_str(), numberText(f.hole_um.lower_um).c_str(),
+              numberText(f.hole_um.upper_um).c_str());
+  std::printf("  shaft %-5s %8s .. %8s um\n", f.shaft.str().c_str(), numberText(f.shaft_um.lower_um).c_str(),
+              numberText(f.shaft_um.upper_um).c_str());
+  std::printf("  clearance   %8s .. %8s um (%s fit; negative = interference)\n", numberText(f.min_clearance_um).c_str(),
+              numberText(f.max_clearance_um).c_str(), meshes::toString(f.kind));
+  return 0;
+}
+
+int mesh(const std::string& out_dir, const meshes::PartPairSpec& spec, const std::vector<std::string>& formats,
+         const std::string& thread, const std::string& connector) {
+  if (!thread.empty() && !connector.empty()) throw UsageError("--thread and --connector exclude each other");
+  for (const auto& f : formats)
+    if (f != "stl" && f != "obj" && f != "glb")
+      throw UsageError("--format: unknown mesh format '" + f + "' (expected stl, obj or glb)");
+  const auto pair = scenes::makeMatingPair(spec, connector, thread);
+  const scenes::MatingParts parts = pair->build();
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create directory: " + ec.message());
+  struct Fmt {
+    const char* name;
+    const char* assimp_id;
+    const char* ext;
+  };
+  const Fmt known[] = {{"stl", "stlb", ".stl"}, {"obj", "obj", ".obj"}, {"glb", "glb2", ".glb"}};
+  std::string files, listed;
+  for (const auto& f : formats) {
+    const Fmt* fmt = nullptr;
+    for (const auto& k : known)
+      if (f == k.name) fmt = &k;
+    for (const auto& [name, part] : {std::pair{pair->partName(), parts.part.get()}, std::pair{pair->holderName(), parts.holder.get()}}) {
+      const std::string file = name + fmt->ext;
+      meshes::exportMesh(part->mesh(), (std::filesystem::path(out_dir) / file).string(), fmt->assimp_id, name);
+      files += (files.empty() ? "[" : ", ") + jsonString(file);
+      listed += (listed.empty() ? "" : ", ") + file;
+    }
+  }
+  JsonObject m;
+  m.add("units", "m");
+  pair->describe(parts, m);
+  m.addRaw("files", files + "]");
+  const std::string manifest = (std::filesystem::path(out_dir) / "manifest.json").string();
+  std::ofstream out(manifest);
+  if (!(out << m.str() << "\n")) throw std::runtime_error(manifest + ": cannot write");
+  std::printf("wrote %s and %s\n", listed.c_str(), manifest.c_str());
+  return 0;
+}
+
+int episode(bench::EpisodeOptions opt, const std::string& misalign, const std::string& offset, bool json) {
+  if (!misalign.empty()) {
+    opt.has_misalign = true;
+    opt.misalign_rad = pair(misalign, "--misalign-rad");
+  }
+  if (!offset.empty()) {
+    opt.has_offset = true;
+    opt.offset_m = pair(offset, "--offset-m");
+  }
+  const bench::EpisodeResult r = bench::runEpisode(opt);
+  if (json) {
+    std::printf("%s\n", r.toJson().c_str());
+    return 0;
+  }
+  std::printf("episode: %s on %s, %s (%s)\n", opt.controller.c_str(), opt.scene.c_str(), r.outcome.c_str(),
+              r.reason.c_str());
+  std::printf("  depth %.4f mm (max %.4f, target %.4f), radial clearance %.2f um\n", r.depth_m * 1e3,
+              r.max_depth_m * 1e3, r.target_depth_m * 1e3, r.radial_clearance_m * 1e6);
+  std::printf("  peak |F| %.2f N, |T| %.3f N m, max penetration %.3f um\n", r.peak_force_N, r.peak_torque_Nm,
+              r.max_penetration_m * 1e6);
+  std::printf("  %.3f s simulated in %.3f s (rtf %.1f); update latency p50 %.1f us, p99 %.1f us, max %.1f us, over 1 ms: %ld\n",
+              r.sim_time_s, r.wall_time_s, r.rtf, r.latency_p50_us, r.latency_p99_us, r.latency_max_us,
+              r.over_budget);
+  return 0;
+}
+
+int listControllers() {
+  const auto& reg = controllers::ControllerRegistry::instance();
+  for (const auto& name : reg.names()) {
+    const auto* info = reg.find(name);
+    std::printf("%s\n    %s\n", name.c_str(), info->description.c_str());
+    for (const auto& p : info->params)
+      std::printf("    - %s (default %s): %s\n", p.name.c_str(), p.default_value.c_str(), p.description.c_str());
+  }
   return 0;
 }
 

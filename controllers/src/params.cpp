@@ -1,4 +1,5 @@
 #include "fitbench/controllers/params.h"
+#include "fitbench/common/text.h"
 
 #include <cmath>
 
@@ -42,11 +43,7 @@ std::string Params::string(const std::string& key, const std::string& fallback) 
 
 void Params::rejectUnknown(const std::set<std::string>& known, const std::string& owner) const {
   for (const auto& k : keys())
-    if (!known.count(k)) {
-      std::string list;
-      for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-      throw ConfigError(owner + ": unknown parameter '" + k + "' (known: " + list + ")");
-    }
+    if (!known.count(k)) throw ConfigError(owner + ": unknown parameter '" + k + "' (known: " + joinComma(known) + ")");
 }
 
 }  // namespace fitbench::controllers

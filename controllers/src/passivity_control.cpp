@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "builtin.h"
+#include "fitbench/common/text.h"
 
 namespace fitbench::controllers {
 
@@ -40,11 +41,9 @@ namespace builtin {
 ControllerInfo passivityControlInfo() {
   const std::string name = "tdpc";
   std::vector<ParamInfo> params = {
-      {"inner", "impedance", "the wrapped task-space law (any of: " + [] {
-         std::string s;
-         for (const auto& n : TaskLawRegistry::instance().names()) s += (s.empty() ? "" : ", ") + n;
-         return s;
-       }() + "); its parameters are accepted too"},
+      {"inner", "impedance",
+       "the wrapped task-space law (any of: " + joinComma(TaskLawRegistry::instance().names()) +
+           "); its parameters are accepted too"},
       {"alpha_max", "inf,inf,inf,inf,inf,inf", "limit of the variable damper [N s/m, N m s/rad] (0: observer only)"}};
   for (auto& p : taskSpaceParamInfos(TaskSpaceOptions{})) params.push_back(std::move(p));
   return {name,

@@ -1,6 +1,7 @@
 #include <algorithm>
 
 #include "builtin.h"
+#include "fitbench/common/text.h"
 
 namespace fitbench::controllers {
 
@@ -49,9 +50,7 @@ std::unique_ptr<Controller> ControllerRegistry::create(const std::string& name, 
                                                        double period_s) const {
   const ControllerInfo* info = find(name);
   if (!info) {
-    std::string list;
-    for (const auto& n : names()) list += (list.empty() ? "" : ", ") + n;
-    throw ConfigError("unknown controller '" + name + "' (registered: " + list + ")");
+    throw ConfigError("unknown controller '" + name + "' (registered: " + joinComma(names()) + ")");
   }
   if (!model) throw ConfigError("controller '" + name + "': no robot model given");
   return info->create(params, std::move(model), period_s);

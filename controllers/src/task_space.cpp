@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "builtin.h"
+#include "fitbench/common/text.h"
 
 namespace fitbench::controllers {
 
@@ -19,11 +20,7 @@ Vector3 orientationError(const Matrix3& R_ref, const Matrix3& R_actual) {
   return aa.angle() * aa.axis();
 }
 
-std::string numberText(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", x);
-  return b;
-}
+std::string numberText(double x) { return fitbench::numberText(x, 6); }
 
 std::string axisText(const Vector6& v) {
   std::string s;

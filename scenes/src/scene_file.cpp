@@ -11,6 +11,7 @@
 #include "fitbench/meshes/thread.h"
 #include "fitbench/scenes/scene_ranges.h"
 #include "fitbench/scenes/yaml_reader.h"
+#include "fitbench/common/text.h"
 
 namespace fitbench::scenes {
 
@@ -196,9 +197,10 @@ std::string scenePath(const std::string& name) {
   if (fs::exists(name)) return name;
   const fs::path p = fs::path(sceneDirectory()) / (name + ".yaml");
   if (fs::exists(p)) return p.string();
-  std::string list;
+  std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(sceneDirectory()))
-    if (e.path().extension() == ".yaml") list += (list.empty() ? "" : ", ") + e.path().stem().string();
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  const std::string list = joinComma(names);
   throw SceneError("unknown scene '" + name + "' (no such file, and not one of: " + list + ")");
 }
 

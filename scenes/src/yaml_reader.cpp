@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "fitbench/scenes/scene_file.h"
+#include "fitbench/common/text.h"
 
 namespace fitbench::scenes {
 
@@ -76,11 +77,7 @@ YAML::Node YamlReader::child(const YAML::Node& map, const std::string& key) {
   return m[key];
 }
 
-std::string YamlReader::join(const std::set<std::string>& keys) {
-  std::string list;
-  for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
-  return list;
-}
+std::string YamlReader::join(const std::set<std::string>& keys) { return joinComma(keys); }
 
 void YamlReader::known(const YAML::Node& map, const std::string& prefix, const std::set<std::string>& keys) const {
   if (!map.IsDefined() || map.IsNull()) return;

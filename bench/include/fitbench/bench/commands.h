@@ -1,13 +1,42 @@
-// The suite commands of the CLI (`fitbench run`, `leaderboard`, `export`,
-// `report`), as functions so tests drive them. They print to stdout/stderr and
-// return the exit code; bad input throws (SuiteError, std::runtime_error).
+// The commands of the CLI, as functions so tests drive them: the model and part
+// commands (`demo`, `controllers`, `fit`, `mesh`, `episode`) and the suite
+// commands (`run`, `slurm`, `merge`, `leaderboard`, `history`, `latency`,
+// `export`, `report`). They print to stdout/stderr and return the exit code; bad
+// input throws an InputError (exit 2), other failures std::runtime_error (exit 1).
+// The declarations of the options are in cli_main.cpp.
 #pragma once
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "fitbench/bench/episode.h"
+#include "fitbench/common/input_error.h"
+#include "fitbench/controllers/params.h"
+#include "fitbench/meshes/part.h"
+
 namespace fitbench::cli {
+
+// A bad option of the command line itself.
+struct UsageError : InputError {
+  using InputError::InputError;
+};
+
+// "KEY=V1,V2,..." (numbers) or "KEY=TEXT" items into controller parameters.
+controllers::Params parseParams(const std::vector<std::string>& items);
+// `fitbench demo`: the arm in free space under a controller; prints drift, F/T
+// reading, wall time and update latency.
+int demo(const std::string& controller, const controllers::Params& params, double duration_s, int substeps,
+         const std::string& urdf, bool friction);
+int listControllers();  // `fitbench controllers`: every controller with its parameters
+// `fitbench fit`: the ISO 286 limits of a fit, as text or JSON.
+int fit(const std::string& designation, double nominal_mm, bool json);
+// `fitbench mesh`: the pair's meshes (a thread or connector, or the graded pair of
+// `spec`) in each format, and manifest.json.
+int mesh(const std::string& out_dir, const meshes::PartPairSpec& spec, const std::vector<std::string>& formats,
+         const std::string& thread, const std::string& connector);
+// `fitbench episode`: one episode; misalign and offset as "A,B" (empty: the scene's).
+int episode(bench::EpisodeOptions opt, const std::string& misalign, const std::string& offset, bool json);
 
 struct RunCommand {
   std::string suite;       // empty: the default suite

@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "fitbench/common/input_error.h"
+#include "fitbench/common/text.h"
 
 namespace fitbench {
+
 
 struct Range {
   const char* field;
@@ -35,18 +37,11 @@ class RangeError : public InputError {
 // The largest integer a double holds exactly: integer fields read as doubles stay below it.
 inline constexpr double kMaxExactInteger = 9007199254740992.0;  // 2^53
 
-namespace detail {
-inline std::string rangeNumber(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", x + 0.0);
-  return b;
-}
-}  // namespace detail
 
 // "[lo, hi] unit" or "(lo, hi] unit".
 inline std::string rangeInterval(const Range& r, double hi) {
-  return std::string(r.lo_open ? "(" : "[") + detail::rangeNumber(r.lo) + ", " +
-         (r.hi_text && hi == r.hi ? std::string(r.hi_text) : detail::rangeNumber(hi)) + "]" + (*r.unit ? " " : "") +
+  return std::string(r.lo_open ? "(" : "[") + numberText(r.lo, 10) + ", " +
+         (r.hi_text && hi == r.hi ? std::string(r.hi_text) : numberText(hi, 10)) + "]" + (*r.unit ? " " : "") +
          r.unit;
 }
 
@@ -60,7 +55,7 @@ inline bool inRange(const Range& r, double value, double hi) {
 inline void checkRange(const Range& r, double value, double hi_override = 0, const std::string& name = "") {
   const double hi = hi_override > 0 ? hi_override : r.hi;
   if (inRange(r, value, hi)) return;
-  throw RangeError((name.empty() ? std::string(r.field) : name) + ": " + detail::rangeNumber(value) +
+  throw RangeError((name.empty() ? std::string(r.field) : name) + ": " + numberText(value, 10) +
                    (*r.unit ? " " : "") + r.unit + " is outside the accepted range " + rangeInterval(r, hi) +
                    (r.integer ? ", an integer" : "") + (*r.why ? std::string(" (") + r.why + ")" : ""));
 }
