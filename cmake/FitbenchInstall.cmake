@@ -33,6 +33,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${FITBENCH_INSTALL_D
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/bench/suites/ DESTINATION ${FITBENCH_INSTALL_DATADIR}/bench/suites
         FILES_MATCHING PATTERN "*.yaml")
 install(FILES ${PROJECT_SOURCE_DIR}/tools/report.py DESTINATION ${FITBENCH_INSTALL_DATADIR}/tools)
+install(FILES ${PROJECT_SOURCE_DIR}/bench/replay/viewer.js DESTINATION ${FITBENCH_INSTALL_DATADIR}/bench/replay)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 
 # `cpack -G DEB` in the build directory: a Debian package of the same install.

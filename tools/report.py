@@ -8,6 +8,7 @@ Writes OUT_DIR/*.png, OUT_DIR/report.md and OUT_DIR/report.html (images inlined
 as base64, so the HTML opens offline). matplotlib (Debian python3-matplotlib) with
 the non-interactive Agg backend; only the standard library otherwise.
 """
+import argparse
 import base64
 import csv
 import html
@@ -29,6 +30,9 @@ def name(r):
     scene-key overrides, if any."""
     v = r["controller"] + ("/" + r["label"] if r.get("label") else "")
     return v + (" [%s]" % r["overrides"] if r.get("overrides") else "")
+
+
+variant_name = name  # main() uses `name` for figure names
 
 
 def controllers_in(rows):
@@ -213,7 +217,7 @@ def screw_figures(rows, out, figures):
              "engaged; the torque's first spike is the spin-up at the clutch limit)." % scene)
 
 
-def board(rows):
+def board(rows, worst=None):
     groups = OrderedDict()
     for r in sorted(rows, key=lambda r: (r["scene"], r["fit"], float(r["diameter_mm"]))):
         groups.setdefault((r["scene"], r["fit"], r["diameter_mm"]), []).append(r)
@@ -229,21 +233,39 @@ def board(rows):
             outcomes = defaultdict(int)
             for r in mine:
                 outcomes[r["outcome"]] += 1
+            link = next((worst[r["key"]] for r in mine if worst and r["key"] in worst), "")
             lines.append([c, str(len(mine)), "%.0f%% [%.0f–%.0f%%]" % (100 * k / len(mine), 100 * lo, 100 * hi),
                           "%.1f / %.1f" % (f[len(f) // 2], f[-1]), "%.2f / %.2f" % (t[len(t) // 2], t[-1]),
-                          ", ".join("%s %d" % kv for kv in sorted(outcomes.items()))])
+                          ", ".join("%s %d" % kv for kv in sorted(outcomes.items())), link])
         tables.append(("%s, %s, %s mm" % (scene, fit, d), lines))
     return tables
 
 
 HEAD = ["controller", "n", "success [95% CI]", "peak |F| median / worst [N]", "peak |T| median / worst [N m]",
-        "outcomes"]
+        "outcomes", "worst episode"]
+
+
+def cell_md(i, x):
+    return ("[replay](%s)" % x if x else "") if i == len(HEAD) - 1 else x.replace("|F|", "\\|F\\|").replace("|T|", "\\|T\\|")
+
+
+def cell_html(i, x):
+    return ("<a href='%s'>replay</a>" % html.escape(x) if x else "") if i == len(HEAD) - 1 else html.escape(x)
 
 
 def main():
-    if len(sys.argv) not in (3, 4):
-        sys.exit("usage: report.py EPISODES.csv OUT_DIR [HISTORY.csv]")
-    src, out = sys.argv[1], sys.argv[2]
+    ap = argparse.ArgumentParser(description="fitbench's report: figures, report.md and report.html")
+    ap.add_argument("episodes")
+    ap.add_argument("out")
+    ap.add_argument("--history", help="the nightly history (CSV)")
+    ap.add_argument("--replays", help="key,file,role of the 3D replays written beside the report")
+    a = ap.parse_args()
+    src, out = a.episodes, a.out
+    replays = {"traced": {}, "worst": {}}
+    if a.replays:
+        with open(a.replays, newline="") as f:
+            for r in csv.DictReader(f):
+                replays[r["role"]][r["key"]] = r["file"]
     with open(src, newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
@@ -254,14 +276,19 @@ def main():
     exp2_figures(rows, out, figures)
     clearance_figure(rows, out, figures)
     screw_figures(rows, out, figures)
-    if len(sys.argv) == 4:
-        history_figures(sys.argv[3], out, figures)
-    tables = board(rows)
+    if a.history:
+        history_figures(a.history, out, figures)
+    tables = board(rows, replays["worst"])
     versions = sorted({r["code_version"] for r in rows})
     md = ["# fitbench report", "", "%d episodes from `%s`; code version %s." % (len(rows), src, ", ".join(versions)), ""]
     for title, lines in tables:
         md += ["## " + title, "", "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
-        md += ["| " + " | ".join(l).replace("|F|", "\\|F\\|") + " |" for l in lines]
+        md += ["| " + " | ".join(cell_md(i, x) for i, x in enumerate(l)) + " |" for l in lines]
+        md.append("")
+    traced = [(r, replays["traced"][r["key"]]) for r in rows if r["key"] in replays["traced"]]
+    if traced:
+        md += ["## Replays of the traced episodes", ""]
+        md += ["- [%s, %s, %s](%s)" % (variant_name(r), r["fit"], r["outcome"], f) for r, f in traced]
         md.append("")
     md += ["## Figures", ""]
     for name, caption in figures:
@@ -277,8 +304,12 @@ def main():
     for title, lines in tables:
         h.append("<h2>%s</h2><table><tr>%s</tr>" % (html.escape(title), "".join("<th>%s</th>" % html.escape(x) for x in HEAD)))
         for l in lines:
-            h.append("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(x) for x in l))
+            h.append("<tr>%s</tr>" % "".join("<td>%s</td>" % cell_html(i, x) for i, x in enumerate(l)))
         h.append("</table>")
+    if traced:
+        h.append("<h2>Replays of the traced episodes</h2><ul>%s</ul>" % "".join(
+            "<li><a href='%s'>%s, %s, %s</a></li>" % (html.escape(f), html.escape(variant_name(r)), html.escape(r["fit"]),
+                                                       html.escape(r["outcome"])) for r, f in traced))
     h.append("<h2>Figures</h2>")
     for name, caption in figures:
         with open(os.path.join(out, name), "rb") as f:

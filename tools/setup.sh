@@ -15,16 +15,18 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libsqlite3-dev
   python3-matplotlib                   # the report's plots (tools/report.py)
+  libjs-three                          # three.js r111, inlined in the 3D replays (bench/replay.h)
 )
 
-# With --tests (tools/test.sh): what the tests need besides, a single-node Slurm
-# cluster (tests/slurm/). With --fuzz (tools/fuzz.sh): clang and its libFuzzer,
+# With --tests (tools/test.sh): what the tests need besides: a single-node Slurm
+# cluster (tests/slurm/), and headless Chromium with PIL for the replays'
+# browser test (tests/replay/). With --fuzz (tools/fuzz.sh): clang and its libFuzzer,
 # and no build here.
 if [ "${1:-}" = "--fuzz" ]; then
   packages+=(clang libclang-rt-14-dev)
 fi
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(slurm-wlm munge)
+  packages+=(slurm-wlm munge chromium python3-pil)
 fi
 
 missing=()

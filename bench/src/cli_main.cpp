@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
   episode->add_option("--offset-m", ep_offset, "initial lateral tip offset DX,DY [m]");
   episode->add_option("--time-limit", ep.time_limit_s, "simulated seconds")->capture_default_str();
   episode->add_option("--trace", ep.trace_csv, "write a per-cycle trace to this CSV file");
+  episode->add_option("--replay", ep.replay_html, "write a 3D replay to this HTML file (opens offline)");
   episode->add_option("--settle-s", ep.settle_s, "seating phase before the controller starts [s] (0: none)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   episode->add_option("--max-duration-s", ep.max_duration_s, "raise the bound of --time-limit and --settle-s (up to 86400)")
@@ -113,6 +114,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> ep_set;
   episode->add_option("--set", ep_set, "override a scene key DOTTED.KEY=VALUE (YAML value; repeatable), "
                                        "e.g. compliance.joint.stiffness_scale=0.5 or compliance=rigid");
+
+  auto* rpl = app.add_subcommand("replay", "Re-run a stored episode and write its 3D replay (one HTML file)");
+  std::string rpl_db = "results/fitbench.db", rpl_key, rpl_out;
+  rpl->add_option("--db", rpl_db, "results database")->capture_default_str();
+  rpl->add_option("--key", rpl_key, "the episode's key (or a prefix of 6 or more characters)")->required();
+  rpl->add_option("--out", rpl_out, "the HTML file to write")->required();
 
   auto* run = app.add_subcommand("run", "Run a suite (default: the paper's experiments, bench/suites/paper.yaml), "
                                         "store every result and print the leaderboard");
@@ -186,6 +193,8 @@ int main(int argc, char** argv) {
   rep->add_option("--db", db, "results database")->capture_default_str();
   rep->add_option("--suite", suite_filter, "only this suite's episodes");
   rep->add_option("--out", report_out, "output directory")->required();
+  bool no_replays = false;
+  rep->add_flag("--no-replays", no_replays, "no 3D replays (they re-run the traced and the worst episodes)");
 
   try {
     app.parse(argc, argv);
@@ -225,8 +234,9 @@ int main(int argc, char** argv) {
     if (*lat) return cli::latency(db, suite_filter);
     if (*hist) return cli::history(db, suite_filter, hist_record, hist_json, hist_csv);
     if (*exp) return cli::exportResults(db, suite_filter, format, all_versions);
-    if (*rep) return cli::report(db, suite_filter, report_out);
+    if (*rep) return cli::report(db, suite_filter, report_out, !no_replays);
     if (*fit) return cli::fit(designation, nominal_mm, fit_json);
+    if (*rpl) return cli::replay(rpl_db, rpl_key, rpl_out);
     if (*episode) {
       ep.seed = seedOption(ep_seed);
       ep.params = cli::parseParams(ep_params);

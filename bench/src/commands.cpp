@@ -14,6 +14,7 @@
 #include "fitbench/common/json.h"
 #include "fitbench/bench/leaderboard.h"
 #include "fitbench/bench/runner.h"
+#include "fitbench/bench/replay.h"
 #include "fitbench/bench/stats.h"
 #include "fitbench/common/text.h"
 #include "fitbench/controllers/controller.h"
@@ -392,7 +393,52 @@ int exportResults(const std::string& db, const std::string& suite, const std::st
   throw InputError("--format must be csv or json, got '" + format + "'");
 }
 
-int report(const std::string& db, const std::string& suite, const std::string& out_dir) {
+namespace {
+EpisodeResult replayRow(const StoredEpisode& row, const std::string& out, const std::string& library = "",
+                        bool warn = true);
+
+// The report's replays (out_dir/replays/KEY.html): every traced episode, and the
+// worst episode of each controller variant per scene, fit and size (a failure
+// before a success, then the highest peak |F|). Written as a CSV for report.py:
+// key, file, role (traced | worst).
+std::string writeReportReplays(const std::vector<StoredEpisode>& rows, const std::string& out_dir) {
+  std::map<std::string, const StoredEpisode*> worst;
+  for (const auto& r : rows) {
+    const std::string group = r.scene + "|" + r.fit + "|" + jsonNumber(r.diameter_mm) + "|" + r.variant();
+    const StoredEpisode*& w = worst[group];
+    const auto worse = [](const StoredEpisode& a, const StoredEpisode& b) {
+      if (a.success != b.success) return !a.success;
+      return a.metric("peak_force_N") > b.metric("peak_force_N");
+    };
+    if (!w || worse(r, *w)) w = &r;
+  }
+  std::vector<std::pair<const StoredEpisode*, std::string>> todo;
+  for (const auto& r : rows)
+    if (!r.trace_path.empty()) todo.emplace_back(&r, "traced");
+  for (const auto& [group, r] : worst) todo.emplace_back(r, "worst");
+  fs::create_directories(out_dir + "/replays/lib");
+  writeReplayLibrary(out_dir + "/replays/lib");  // shared by the replays: each file holds its data only
+  const std::string list = out_dir + "/replays.csv";
+  std::ofstream csv(list);
+  csv << "key,file,role\n";
+  std::set<std::string> written;
+  long differ = 0, other_build = 0;
+  for (const auto& [r, role] : todo) {
+    const std::string file = "replays/" + r->key.substr(0, 16) + ".html";
+    if (written.insert(r->key).second) {
+      differ += replayRow(*r, out_dir + "/" + file, "lib", false).outcome != r->outcome;
+      other_build += r->code_version != codeVersion();
+    }
+    csv << r->key << "," << file << "," << role << "\n";
+  }
+  std::fprintf(stderr, "report: %zu replays in %s/replays (%ld stored by another build; %ld replayed outcomes differ from the stored)\n",
+               written.size(), out_dir.c_str(), other_build, differ);
+  if (!csv) throw std::runtime_error(list + ": cannot write");
+  return list;
+}
+}  // namespace
+
+int report(const std::string& db, const std::string& suite, const std::string& out_dir, bool replays) {
   fs::create_directories(out_dir);
   const std::string csv = out_dir + "/episodes.csv";
   {
@@ -416,8 +462,11 @@ int report(const std::string& db, const std::string& suite, const std::string& o
   const std::string script = scenes::dataDirectory() + "/tools/report.py";
   const char* py = std::getenv("FITBENCH_PYTHON");
   const std::string python = py ? py : (fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
+  const std::string replay_csv =
+      replays ? writeReportReplays(load(db, suiteName(suite)), out_dir) : "";
   const std::string cmd = python + " '" + script + "' '" + csv + "' '" + out_dir + "'" +
-                          (history_csv.empty() ? "" : " '" + history_csv + "'");
+                          (history_csv.empty() ? "" : " --history '" + history_csv + "'") +
+                          (replay_csv.empty() ? "" : " --replays '" + replay_csv + "'");
   const int rc = std::system(cmd.c_str());
   if (rc != 0) throw std::runtime_error("report: `" + cmd + "` failed (is python3-matplotlib installed? tools/setup.sh installs it)");
   std::printf("report: %s/report.md and %s/report.html\n", out_dir.c_str(), out_dir.c_str());
@@ -575,6 +624,9 @@ int episode(bench::EpisodeOptions opt, const std::string& misalign, const std::s
     opt.offset_m = pair(offset, "--offset-m");
   }
   const bench::EpisodeResult r = bench::runEpisode(opt);
+  if (!opt.replay_html.empty())
+    std::fprintf(json ? stderr : stdout, "replay: %s (%.0f KB of episode data, %.0f KB per simulated second)\n",
+                 opt.replay_html.c_str(), r.replay_bytes / 1e3, r.replay_bytes / 1e3 / std::max(r.sim_time_s, 1e-3));
   if (json) {
     std::printf("%s\n", r.toJson().c_str());
     return 0;
@@ -599,6 +651,44 @@ int listControllers() {
     for (const auto& p : info->params)
       std::printf("    - %s (default %s): %s\n", p.name.c_str(), p.default_value.c_str(), p.description.c_str());
   }
+  return 0;
+}
+
+
+namespace {
+
+// Re-runs a stored episode from its configuration with a replay; returns the
+// replayed result. Warns when the build or the scene file differ from the row's.
+EpisodeResult replayRow(const StoredEpisode& row, const std::string& out, const std::string& library, bool warn) {
+  std::string sha;
+  EpisodeOptions o = optionsFromConfig(row.config_json, &sha);
+  const ResolvedEpisode now = resolveEpisode(o);
+  if (warn && row.code_version != codeVersion())
+    std::fprintf(stderr, "replay: %s stored by %s, replayed by %s: the replay may differ\n", row.key.c_str(),
+                 row.code_version.c_str(), codeVersion());
+  if (warn && now.json.find(sha) == std::string::npos)
+    std::fprintf(stderr, "replay: the scene file %s changed since %s was stored\n", o.scene.c_str(), row.key.c_str());
+  o.replay_html = out;
+  o.replay_library = library;
+  o.replay_title = row.variant() + " on " + row.scene + " " + row.fit + " (" + row.key.substr(0, 12) + ")";
+  return runEpisode(o);
+}
+
+}  // namespace
+
+int replay(const std::string& db_path, const std::string& key, const std::string& out) {
+  if (!fs::exists(db_path)) throw InputError("replay: " + db_path + ": no such results database");
+  const auto rows = ResultsDb(db_path, ResultsDb::Access::kReadOnly).rows();
+  const StoredEpisode* row = nullptr;
+  for (const auto& r : rows)
+    if (r.key == key || (key.size() >= 6 && r.key.rfind(key, 0) == 0)) {
+      if (row && row->key != r.key) throw InputError("replay: key prefix '" + key + "' matches more than one episode");
+      row = &r;
+    }
+  if (!row) throw InputError("replay: " + db_path + ": no episode with key '" + key + "'");
+  const EpisodeResult r = replayRow(*row, out);
+  std::printf("replay: %s (%.0f KB of episode data); stored %s, replayed %s%s\n", out.c_str(), r.replay_bytes / 1e3,
+              row->outcome.c_str(), r.outcome.c_str(), r.outcome == row->outcome ? "" : " (differs)");
   return 0;
 }
 

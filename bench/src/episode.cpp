@@ -14,6 +14,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "fitbench/common/json.h"
+#include "fitbench/bench/replay.h"
+#include "fitbench/common/input_error.h"
 #include "fitbench/bench/stats.h"
 #include "fitbench/meshes/iso286.h"
 #include "fitbench/meshes/thread.h"
@@ -135,6 +137,47 @@ ResolvedEpisode resolveEpisode(const EpisodeOptions& in) {
   r.json = j.str();
   r.key = fnv1aHex(r.json + "|" + codeVersion());
   return r;
+}
+
+EpisodeOptions optionsFromConfig(const std::string& json, std::string* scene_sha) {
+  YAML::Node j;
+  try {
+    j = YAML::Load(json);  // JSON is YAML
+  } catch (const YAML::Exception& e) {
+    throw InputError(std::string("not an episode configuration: ") + e.what());
+  }
+  if (!j.IsMap() || !j["scene"] || !j["controller"]) throw InputError("not an episode configuration: " + json.substr(0, 80));
+  EpisodeOptions o;
+  o.scene = j["scene"].as<std::string>();
+  if (scene_sha) *scene_sha = j["scene_sha"] ? j["scene_sha"].as<std::string>() : "";
+  o.fit = j["fit"].as<std::string>("");
+  o.diameter_mm = j["diameter_mm"].as<double>(-1);
+  o.realization = j["realization"].as<std::string>("");
+  if (o.realization == "nominal") o.realization.clear();
+  o.controller = j["controller"].as<std::string>();
+  for (const auto& kv : j["params"]) {
+    if (kv.second.IsSequence()) o.params.set(kv.first.as<std::string>(), kv.second.as<std::vector<double>>());
+    else o.params.setString(kv.first.as<std::string>(), kv.second.as<std::string>());
+  }
+  o.seed = j["seed"].as<std::uint64_t>(0);
+  const auto pair2 = [](const YAML::Node& n) { return Eigen::Vector2d(n[0].as<double>(), n[1].as<double>()); };
+  o.misalign_rad = pair2(j["misalign_rad"]);
+  o.offset_m = pair2(j["offset_m"]);
+  o.has_misalign = o.has_offset = true;
+  o.time_limit_s = j["time_limit_s"].as<double>();
+  o.settle_s = j["settle_s"].as<double>();
+  o.settle_push_N = j["settle_push_N"].as<double>();
+  o.budget_us = j["budget_us"].as<double>();
+  o.max_duration_s = 86400;
+  const YAML::Node rules = j["rules"];
+  o.rules.estop_force_N = rules["estop_force_N"].as<double>();
+  o.rules.estop_torque_Nm = rules["estop_torque_Nm"].as<double>();
+  o.rules.inserted_tolerance_m = rules["inserted_tolerance_m"].as<double>();
+  o.rules.inserted_max_lateral_m = rules["inserted_max_lateral_m"].as<double>();
+  o.rules.stuck_window_s = rules["stuck_window_s"].as<double>();
+  o.rules.stuck_progress_m = rules["stuck_progress_m"].as<double>();
+  for (const auto& kv : j["set"]) o.set.push_back({kv[0].as<std::string>(), kv[1].as<std::string>()});
+  return o;
 }
 
 std::vector<std::pair<std::string, double>> EpisodeResult::metrics() const {
@@ -264,6 +307,8 @@ EpisodeResult runEpisode(const EpisodeOptions& in) {
     monitor->reset(scene.state().depth_m, scene.state().twist_rad);
     arm.setSpindleCommand(drive.rate_rad_s, drive.torque_limit_Nm);
   }
+  std::optional<ReplayRecorder> replay;
+  if (!opt.replay_html.empty()) replay.emplace(scene);
   const Matrix3 R_WH = cfg.X_WH.linear();
   double sum_f2 = 0, sum_t2 = 0;
   long cycles = 0;
@@ -316,6 +361,15 @@ EpisodeResult runEpisode(const EpisodeOptions& in) {
     }
     r.max_depth_m = std::max(r.max_depth_m, st.depth_m);
     r.depth_m = st.depth_m;
+    if (replay) {
+      ReplayCycle rc;
+      rc.t_s = s.t_s;
+      rc.F_S = F;
+      if (d) rc.d_hat_K = d->d_hat_K;
+      rc.turns = monitor ? monitor->turnsEngaged() : 0;
+      rc.drive_torque_Nm = arm.hasSpindle() ? arm.spindleTorque_Nm() : 0;
+      replay->record(scene, rc);
+    }
     if (trace) {
       const auto& lat = scene.sim().updateLatencies_us();
       trace << num(s.t_s) << ',' << num(st.depth_m) << ',' << num(st.lateral_m) << ',' << num(st.tilt_rad);
@@ -356,6 +410,10 @@ EpisodeResult runEpisode(const EpisodeOptions& in) {
   r.latency_max_us = lat.empty() ? 0 : *std::max_element(lat.begin(), lat.end());
   const float budget = static_cast<float>(opt.budget_us);
   r.over_budget = std::count_if(lat.begin(), lat.end(), [budget](float x) { return x > budget; });
+  if (replay)
+    r.replay_bytes = replay->write(opt.replay_html,
+                                   opt.replay_title.empty() ? opt.controller + " on " + opt.scene : opt.replay_title,
+                                   r.outcome, r.reason, opt.replay_library);
   return r;
 }
 

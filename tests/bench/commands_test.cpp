@@ -5,10 +5,12 @@
 
 #include <fstream>
 #include <functional>
+#include <algorithm>
 #include <regex>
 
 #include "fitbench/bench/commands.h"
 #include "fitbench/meshes/mesh_io.h"
+#include "fitbench/scenes/scene_file.h"
 #include "temp_support.h"
 
 namespace fitbench::cli {
@@ -67,6 +69,65 @@ TEST(ParamItems, NumbersListsAndText) {
   EXPECT_EQ(p.string("roles", ""), "hold,feed");
   EXPECT_THROW(parseParams({"kp"}), InputError);
   EXPECT_THROW(parseParams({"=1"}), InputError);
+}
+
+// `fitbench replay` re-runs a stored episode from its configuration: the
+// configuration read back resolves to the same key, for every kind of option.
+TEST(StoredConfiguration, ReadBackResolvesToTheSameKey) {
+  std::vector<bench::EpisodeOptions> cases(4);
+  cases[0].controller = "pd_l";
+  cases[1].controller = "dwdob";
+  cases[1].params = parseParams({"observer_sign=-1", "roles=hold,hold,feed,hold,hold,hold"});
+  cases[1].misalign_rad = {0.01, -0.02};
+  cases[1].has_misalign = true;
+  cases[2].realization = "sampled";
+  cases[2].fit = "H7/g6";
+  cases[2].seed = 18446744073709551615ull;
+  cases[2].set = {scenes::parseSceneOverride("compliance.joint.stiffness_scale=0.5"),
+                  scenes::parseSceneOverride("start.misalign_rad=[0.01, 0]")};
+  cases[3].scene = "screw_m6";
+  cases[3].controller = "impedance";
+  cases[3].time_limit_s = 2;
+  for (const auto& o : cases) {
+    const bench::ResolvedEpisode a = bench::resolveEpisode(o);
+    const bench::ResolvedEpisode b = bench::resolveEpisode(bench::optionsFromConfig(a.json));
+    EXPECT_EQ(a.key, b.key) << a.json << "\n" << b.json;
+  }
+  EXPECT_THROW(bench::optionsFromConfig("not json"), InputError);
+}
+
+// A replay: a self-contained page (the library inlined, nothing referenced), or with a
+// shared library, the three local scripts; its episode data grows with the
+// episode at the display rate, and it says the outcome.
+TEST(Replay, WritesTheEpisodeIntoOnePageThatReferencesNothing) {
+  bench::EpisodeOptions o;
+  o.controller = "impedance";
+  o.time_limit_s = 0.3;
+  o.settle_s = 0.1;
+  o.replay_html = testing::freshTempPath("replay.html").string();
+  const bench::EpisodeResult r = bench::runEpisode(o);
+  std::ifstream in(o.replay_html);
+  const std::string page((std::istreambuf_iterator<char>(in)), {});
+  // Nothing to load: no script, style sheet or image by reference (three.js
+  // names URLs in strings and comments; the browser test checks the requests).
+  for (const char* ref : {"<script src", "<link", "<img", "@import"}) EXPECT_EQ(page.find(ref), std::string::npos) << ref;
+  EXPECT_NE(page.find("THREE.OrbitControls"), std::string::npos);
+  EXPECT_NE(page.find("\"outcome\": \"" + r.outcome + "\""), std::string::npos);
+  // 50 frames per second of episode: 0.3 s -> 15 or 16 frames of 10 arm points, a pose, a wrench...
+  const std::regex t("\"t\": \\[([^\\]]*)\\]");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(page, m, t));
+  const auto frames = std::count(m[1].first, m[1].second, ',') + 1;
+  EXPECT_NEAR(static_cast<double>(frames), r.sim_time_s / 0.02, 1.5);
+  EXPECT_GT(r.replay_bytes, 1000u);
+  EXPECT_LT(r.replay_bytes / r.sim_time_s, 200e3) << "bytes per second of episode";
+  o.replay_library = "lib";
+  o.replay_html = testing::freshTempPath("shared.html").string();
+  bench::runEpisode(o);
+  std::ifstream in2(o.replay_html);
+  const std::string shared((std::istreambuf_iterator<char>(in2)), {});
+  EXPECT_NE(shared.find("<script src=\"lib/three.min.js\">"), std::string::npos);
+  EXPECT_LT(shared.size(), page.size() / 2);
 }
 
 }  // namespace

@@ -26,6 +26,10 @@ prefix=$work/prefix
 out=$("$prefix/bin/fitbench" version)
 has_line "$out" "data $prefix/share/fitbench" || fail "installed fitbench does not use $prefix/share/fitbench: $out"
 "$prefix/bin/fitbench" run smoke --db "$work/smoke.db" --quiet >/dev/null || fail "installed fitbench run smoke failed"
+# Its replays find the installed viewer.
+"$prefix/bin/fitbench" episode --controller pd_l --settle-s 0.02 --time-limit 0.05 --replay "$work/r.html" >/dev/null ||
+  fail "installed fitbench episode --replay failed"
+grep -q "const REPLAY = " "$work/r.html" || fail "the installed replay has no data"
 
 # The controller alone: the controllers component must not need Bullet.
 cmake -S "$src/examples/my_controller" -B "$work/lib_only" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \

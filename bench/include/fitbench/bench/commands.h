@@ -37,6 +37,10 @@ int mesh(const std::string& out_dir, const meshes::PartPairSpec& spec, const std
          const std::string& thread, const std::string& connector);
 // `fitbench episode`: one episode; misalign and offset as "A,B" (empty: the scene's).
 int episode(bench::EpisodeOptions opt, const std::string& misalign, const std::string& offset, bool json);
+// `fitbench replay`: re-runs a stored episode (key or a prefix of at least 6
+// characters) from its configuration and writes its 3D replay; says when the
+// stored and replayed outcomes differ (another build, or a changed scene file).
+int replay(const std::string& db, const std::string& key, const std::string& out);
 
 struct RunCommand {
   std::string suite;       // empty: the default suite
@@ -78,6 +82,9 @@ int merge(const std::string& out, const std::vector<std::string>& inputs);
 int latency(const std::string& db, const std::string& suite);
 int exportResults(const std::string& db, const std::string& suite, const std::string& format, bool all_versions,
                   FILE* out = stdout);
-int report(const std::string& db, const std::string& suite, const std::string& out_dir);
+// `fitbench report`: episodes.csv, the figures, report.md and report.html; with
+// `replays`, a 3D replay of every traced episode and of each controller
+// variant's worst episode (re-run from the stored configuration), linked.
+int report(const std::string& db, const std::string& suite, const std::string& out_dir, bool replays = true);
 
 }  // namespace fitbench::cli

@@ -38,6 +38,9 @@ struct EpisodeOptions {
   std::string suite, group;
   std::string label;                   // controller variant in leaderboards ("dwdob/LABEL"), e.g. per-task params
   std::string trace_csv;               // per-cycle trace on request
+  std::string replay_html;             // a 3D replay on request (replay.h); like the trace, not part of the key
+  std::string replay_title;            // its title (empty: controller and scene)
+  std::string replay_library;          // empty: everything inlined; else a shared library directory (replay.h)
 };
 
 // The options with the scene's values filled in and validated (throws SceneError,
@@ -53,6 +56,7 @@ const char* codeVersion();
 
 struct EpisodeResult {
   std::string outcome;  // inserted | driven | cross_threaded | stuck | estop | timeout | sim_fault
+  std::size_t replay_bytes = 0;  // the replay's episode data, when one was written (not stored)
   std::string reason;   // what ended it (time and values)
   bool success = false;
   double depth_m = 0, max_depth_m = 0, target_depth_m = 0, time_to_insert_s = -1;
@@ -79,6 +83,12 @@ struct EpisodeResult {
 };
 
 // Throws for bad options (before anything runs); returns a result otherwise.
+// The options back from a configuration JSON (ResolvedEpisode::json, as stored
+// in the results database): re-running them reproduces the stored episode on the
+// same build. `scene_sha` receives the scene file's hash at that time. Throws
+// InputError for text that is not one.
+EpisodeOptions optionsFromConfig(const std::string& json, std::string* scene_sha = nullptr);
+
 EpisodeResult runEpisode(const EpisodeOptions& options);
 
 }  // namespace fitbench::bench

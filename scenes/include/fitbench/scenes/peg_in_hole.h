@@ -84,6 +84,14 @@ struct InsertionState {
   bool latched = false;
 };
 
+// One contact point on the part at the end of the last step: where, the normal
+// onto the part, and the normal force (the solver's impulse over the substep).
+struct ContactSample {
+  Vector3 p_W;
+  Vector3 n_W;
+  double force_N;
+};
+
 // A connector's latch (latch.h) as a force element on the part: it computes its
 // force from the part's pose and velocity at the start of each substep.
 class LatchElement final : public BodyForceElement {
@@ -112,6 +120,8 @@ class PegInHoleScene {
   const PegInHoleConfig& config() const { return config_; }
   const meshes::PartPair& parts() const { return parts_; }  // the pair's geometry (its meshes: the parts)
   const MatingPair& pair() const { return *pair_; }          // what the pair is and does
+  const meshes::Part& part() const { return *peg_; }         // in its frame P
+  const meshes::Part& holder() const { return *block_; }     // in the hole frame H
   double targetDepth_m() const { return parts_.hole_geometry.depth_m; }  // mating depth for connectors
   // A connector's specified maximum insertion force (0: none or not a connector),
   // and whether it latches (its latch is then a SpringLatch).
@@ -127,6 +137,8 @@ class PegInHoleScene {
   double measurePenetration() const;
   Isometry3 X_WP() const;
   Isometry3 X_HP() const;
+  // The part's contact points of the last step with a normal force (replaces `out`).
+  void contacts(std::vector<ContactSample>& out) const;
 
  private:
   void updateState(bool measure);
