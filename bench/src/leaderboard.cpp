@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "fitbench/common/json.h"
+#include "fitbench/common/text.h"
 
 namespace fitbench::bench {
 
@@ -59,7 +60,7 @@ std::vector<BoardRow> leaderboard(const std::vector<StoredEpisode>& rows) {
     b.worst_peak_axial_N = *std::max_element(ax.begin(), ax.end());
     b.median_time_to_insert_s = median(tti);
     b.latency_p99_us = median(p99);
-    for (const auto& [o, c] : outcomes) b.outcomes += (b.outcomes.empty() ? "" : ", ") + o + " " + std::to_string(c);
+    b.outcomes = joinComma(outcomes, [](const auto& oc) { return oc.first + " " + std::to_string(oc.second); });
     out.push_back(b);
   }
   std::sort(out.begin(), out.end(), [](const BoardRow& a, const BoardRow& b) {

@@ -1,4 +1,5 @@
 #include "fitbench/bench/results_db.h"
+#include "fitbench/common/text.h"
 
 #include <sqlite3.h>
 
@@ -189,8 +190,7 @@ void ResultsDb::store(const ResolvedEpisode& e, const EpisodeResult& r, const st
     int i = 1;
     s.text(i++, e.key);
     const EpisodeOptions& o = e.options;
-    std::string overrides;  // the scene-key overrides, as `--set` takes them
-    for (const auto& x : o.set) overrides += (overrides.empty() ? "" : ", ") + x.key + "=" + x.value;
+    const std::string overrides = joinComma(o.set, [](const auto& x) { return x.text(); });  // as `--set` takes them
     for (const std::string& v : {std::string(codeVersion()), o.suite, o.group, o.scene, o.fit, o.realization,
                                  o.controller, e.json, r.outcome, r.reason, trace_path, started_at, finished_at,
                                  o.label, overrides})
