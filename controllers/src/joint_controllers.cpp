@@ -94,11 +94,7 @@ ControllerInfo jointPdHoldInfo() {
             const Vector7 kp = vector7(p, "kp", kp_def, true);
             const Vector7 kd = vector7(p, "kd", kd_def, true);
             const double fc = p.scalar("velocity_cutoff_hz", 100.0);
-            try {
-              checkCutoff(fc, period_s, "velocity_cutoff_hz");
-            } catch (const std::invalid_argument& e) {
-              throw ConfigError(std::string("controller parameter ") + e.what());
-            }
+            checkCutoffParam(fc, period_s, "velocity_cutoff_hz");
             return std::make_unique<JointPdHold>(std::move(model), kp, kd, fc, period_s);
           }};
 }

@@ -79,11 +79,7 @@ TaskSpaceOptions taskSpaceOptionsFrom(const Params& p, TaskSpaceOptions o) {
 namespace {
 
 FirstOrderFilter<kNumJoints> velocityFilter(const TaskSpaceOptions& o, double T) {
-  try {
-    checkCutoff(o.velocity_cutoff_hz, T, "velocity_cutoff_hz");
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(std::string("controller parameter ") + e.what());
-  }
+  checkCutoffParam(o.velocity_cutoff_hz, T, "velocity_cutoff_hz");
   return makeDifferentiator<kNumJoints>(o.velocity_cutoff_hz, T);
 }
 

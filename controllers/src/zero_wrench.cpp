@@ -20,11 +20,7 @@ AxisRole parseAxisRole(const std::string& text, const std::string& field) {
 namespace {
 
 FirstOrderCoefficients checkedLowPass(double hz, double T, const std::string& field) {
-  try {
-    checkCutoff(hz, T, field);
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(std::string("controller parameter ") + e.what());
-  }
+  checkCutoffParam(hz, T, field);
   return lowPassCoefficients(hz, T);
 }
 

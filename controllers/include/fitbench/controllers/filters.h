@@ -22,6 +22,8 @@
 
 #include <Eigen/Core>
 
+#include "fitbench/controllers/params.h"
+
 namespace fitbench::controllers {
 
 // Coefficients of y_k = b0 u_k + b1 u_{k-1} - a1 y_{k-1}.
@@ -36,6 +38,15 @@ inline void checkCutoff(double cutoff_hz, double period_s, const std::string& fi
   if (!(cutoff_hz > 0.0) || !std::isfinite(cutoff_hz) || cutoff_hz >= 0.5 / period_s)
     throw std::invalid_argument(field + ": cutoff must be in (0, " + std::to_string(0.5 / period_s) +
                                 ") Hz, got " + std::to_string(cutoff_hz));
+}
+
+// checkCutoff for a controller parameter: a ConfigError naming it.
+inline void checkCutoffParam(double cutoff_hz, double period_s, const std::string& field) {
+  try {
+    checkCutoff(cutoff_hz, period_s, field);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("controller parameter ") + e.what());
+  }
 }
 
 inline FirstOrderCoefficients lowPassCoefficients(double cutoff_hz, double period_s) {
