@@ -30,8 +30,9 @@ add_executable(fitbench src/main.cpp)
 target_link_libraries(fitbench PRIVATE fitbench::bench fitbench_warnings)
 set_target_properties(fitbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-add_executable(fitbench_micro micro/main.cpp micro/model_bench.cpp micro/controller_bench.cpp micro/parts_bench.cpp)
-target_link_libraries(fitbench_micro PRIVATE fitbench::scenes fitbench::controllers benchmark::benchmark
+add_executable(fitbench_micro micro/main.cpp micro/model_bench.cpp micro/controller_bench.cpp micro/parts_bench.cpp
+               micro/episode_bench.cpp)
+target_link_libraries(fitbench_micro PRIVATE fitbench::bench fitbench::scenes fitbench::controllers benchmark::benchmark
                       fitbench_warnings)
 set_target_properties(fitbench_micro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
