@@ -6,7 +6,6 @@
 #include <fstream>
 #include <functional>
 #include <algorithm>
-#include <regex>
 
 #include "fitbench/bench/commands.h"
 #include "fitbench/meshes/mesh_io.h"
@@ -50,9 +49,9 @@ TEST(MeshCommand, EveryFamilyWritesMeshesItsManifestDescribes) {
         << manifest;
     // Triangle counts in the manifest, in the order written: part, then holder.
     std::vector<long> counts;
-    const std::regex tri("triangles\": ([0-9]+)");
-    for (auto it = std::sregex_iterator(manifest.begin(), manifest.end(), tri); it != std::sregex_iterator(); ++it)
-      counts.push_back(std::stol((*it)[1]));
+    const std::string tag = "triangles\": ";
+    for (std::size_t at = manifest.find(tag); at != std::string::npos; at = manifest.find(tag, at + 1))
+      counts.push_back(std::stol(manifest.substr(at + tag.size())));
     ASSERT_EQ(counts.size(), 2u) << manifest;
     EXPECT_EQ(static_cast<long>(meshes::importMesh(dir + "/" + c.part + ".stl").triangles.size()), counts[0]) << c.part;
     EXPECT_EQ(static_cast<long>(meshes::importMesh(dir + "/" + c.holder + ".stl").triangles.size()), counts[1])
@@ -113,11 +112,10 @@ TEST(Replay, WritesTheEpisodeIntoOnePageThatReferencesNothing) {
   for (const char* ref : {"<script src", "<link", "<img", "@import"}) EXPECT_EQ(page.find(ref), std::string::npos) << ref;
   EXPECT_NE(page.find("THREE.OrbitControls"), std::string::npos);
   EXPECT_NE(page.find("\"outcome\": \"" + r.outcome + "\""), std::string::npos);
-  // 50 frames per second of episode: 0.3 s -> 15 or 16 frames of 10 arm points, a pose, a wrench...
-  const std::regex t("\"t\": \\[([^\\]]*)\\]");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(page, m, t));
-  const auto frames = std::count(m[1].first, m[1].second, ',') + 1;
+  // 50 frames per second of episode: 0.3 s -> 15 or 16 frames.
+  const std::size_t t0 = page.find("\"t\": ["), t1 = page.find(']', t0);
+  ASSERT_NE(t0, std::string::npos);
+  const auto frames = std::count(page.begin() + static_cast<long>(t0), page.begin() + static_cast<long>(t1), ',') + 1;
   EXPECT_NEAR(static_cast<double>(frames), r.sim_time_s / 0.02, 1.5);
   EXPECT_GT(r.replay_bytes, 1000u);
   EXPECT_LT(r.replay_bytes / r.sim_time_s, 200e3) << "bytes per second of episode";
