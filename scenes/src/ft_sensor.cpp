@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bullet_convert.h"
+#include "contact_points.h"
 #include "fitbench/scenes/force_elements.h"
 
 namespace fitbench::scenes {
@@ -113,27 +114,19 @@ void FtSensor::deviceModel(double dt) {
 }
 
 Vector3 FtSensor::contactWrench(BodyRef body, double dt, const Vector3& p_S, Vector3& moment_S) {
-  // Contact impulses of this substep on the body's collider. Bullet's normal
-  // points from body B to body A; the impulse acts on A along +n.
+  // Contact impulses of this substep on the body's collider.
   Vector3 f = Vector3::Zero();
   const btCollisionObject* tool = arm_.collider(body);
-  btCollisionDispatcher& dispatcher = arm_.physics().dispatcher();
-  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
-    const btPersistentManifold* man = dispatcher.getManifoldByIndexInternal(i);
-    const bool tool_is_a = man->getBody0() == tool;
-    if (!tool_is_a && man->getBody1() != tool) continue;
-    for (int k = 0; k < man->getNumContacts(); ++k) {
-      const btManifoldPoint& pt = man->getContactPoint(k);
-      Vector3 impulse = fromBt(pt.m_normalWorldOnB * pt.m_appliedImpulse +
-                               pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
-                               pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2);
-      if (!tool_is_a) impulse = -impulse;
-      const Vector3 p = fromBt(tool_is_a ? pt.m_positionWorldOnA : pt.m_positionWorldOnB);
-      if (pt.m_appliedImpulse != 0.0) ++contact_points_;
-      f += impulse / dt;
-      moment_S += (p - p_S).cross(impulse / dt);
-    }
-  }
+  forEachContactOf(arm_.physics().dispatcher(), tool, [&](const btManifoldPoint& pt, bool tool_is_a) {
+    Vector3 impulse = fromBt(pt.m_normalWorldOnB * pt.m_appliedImpulse +
+                             pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                             pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2);
+    if (!tool_is_a) impulse = -impulse;
+    const Vector3 p = fromBt(tool_is_a ? pt.m_positionWorldOnA : pt.m_positionWorldOnB);
+    if (pt.m_appliedImpulse != 0.0) ++contact_points_;
+    f += impulse / dt;
+    moment_S += (p - p_S).cross(impulse / dt);
+  });
   return f;
 }
 

@@ -3,10 +3,10 @@
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <stdexcept>
 
 #include "bullet_convert.h"
+#include "contact_points.h"
 #include "fitbench/scenes/ik.h"
 #include "fitbench/scenes/force_elements.h"
 
@@ -106,19 +106,11 @@ void PegInHoleScene::contacts(std::vector<ContactSample>& out) const {
   Arm& arm = sim_->arm();
   const btCollisionObject* part = arm.collider(arm.partBody());
   const double dt = config_.sim.loop.period_s / config_.sim.loop.substeps;
-  btCollisionDispatcher& dispatcher = arm.physics().dispatcher();
-  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
-    const btPersistentManifold* man = dispatcher.getManifoldByIndexInternal(i);
-    const bool part_is_a = man->getBody0() == part;
-    if (!part_is_a && man->getBody1() != part) continue;
-    for (int k = 0; k < man->getNumContacts(); ++k) {
-      const btManifoldPoint& pt = man->getContactPoint(k);
-      if (!(pt.m_appliedImpulse > 0)) continue;
-      // Bullet's normal points from B to A: the impulse acts on A along +n.
-      const Vector3 n = fromBt(pt.m_normalWorldOnB) * (part_is_a ? 1.0 : -1.0);
-      out.push_back({fromBt(part_is_a ? pt.m_positionWorldOnA : pt.m_positionWorldOnB), n, pt.m_appliedImpulse / dt});
-    }
-  }
+  forEachContactOf(arm.physics().dispatcher(), part, [&](const btManifoldPoint& pt, bool part_is_a) {
+    if (!(pt.m_appliedImpulse > 0)) return;
+    const Vector3 n = fromBt(pt.m_normalWorldOnB) * (part_is_a ? 1.0 : -1.0);  // onto the part
+    out.push_back({fromBt(part_is_a ? pt.m_positionWorldOnA : pt.m_positionWorldOnB), n, pt.m_appliedImpulse / dt});
+  });
 }
 
 double PegInHoleScene::measurePenetration() const {
