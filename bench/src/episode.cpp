@@ -27,7 +27,6 @@
 
 namespace fitbench::bench {
 
-
 namespace {
 
 std::string num(double x) {
@@ -148,35 +147,39 @@ EpisodeOptions optionsFromConfig(const std::string& json, std::string* scene_sha
   }
   if (!j.IsMap() || !j["scene"] || !j["controller"]) throw InputError("not an episode configuration: " + json.substr(0, 80));
   EpisodeOptions o;
-  o.scene = j["scene"].as<std::string>();
-  if (scene_sha) *scene_sha = j["scene_sha"] ? j["scene_sha"].as<std::string>() : "";
-  o.fit = j["fit"].as<std::string>("");
-  o.diameter_mm = j["diameter_mm"].as<double>(-1);
-  o.realization = j["realization"].as<std::string>("");
-  if (o.realization == "nominal") o.realization.clear();
-  o.controller = j["controller"].as<std::string>();
-  for (const auto& kv : j["params"]) {
-    if (kv.second.IsSequence()) o.params.set(kv.first.as<std::string>(), kv.second.as<std::vector<double>>());
-    else o.params.setString(kv.first.as<std::string>(), kv.second.as<std::string>());
+  try {  // a field missing or of another type (a row of an older schema, say)
+    o.scene = j["scene"].as<std::string>();
+    if (scene_sha) *scene_sha = j["scene_sha"] ? j["scene_sha"].as<std::string>() : "";
+    o.fit = j["fit"].as<std::string>("");
+    o.diameter_mm = j["diameter_mm"].as<double>(-1);
+    o.realization = j["realization"].as<std::string>("");
+    if (o.realization == "nominal") o.realization.clear();
+    o.controller = j["controller"].as<std::string>();
+    for (const auto& kv : j["params"]) {
+      if (kv.second.IsSequence()) o.params.set(kv.first.as<std::string>(), kv.second.as<std::vector<double>>());
+      else o.params.setString(kv.first.as<std::string>(), kv.second.as<std::string>());
+    }
+    o.seed = j["seed"].as<std::uint64_t>(0);
+    const auto pair2 = [](const YAML::Node& n) { return Eigen::Vector2d(n[0].as<double>(), n[1].as<double>()); };
+    o.misalign_rad = pair2(j["misalign_rad"]);
+    o.offset_m = pair2(j["offset_m"]);
+    o.has_misalign = o.has_offset = true;
+    o.time_limit_s = j["time_limit_s"].as<double>();
+    o.settle_s = j["settle_s"].as<double>();
+    o.settle_push_N = j["settle_push_N"].as<double>();
+    o.budget_us = j["budget_us"].as<double>();
+    o.max_duration_s = 86400;
+    const YAML::Node rules = j["rules"];
+    o.rules.estop_force_N = rules["estop_force_N"].as<double>();
+    o.rules.estop_torque_Nm = rules["estop_torque_Nm"].as<double>();
+    o.rules.inserted_tolerance_m = rules["inserted_tolerance_m"].as<double>();
+    o.rules.inserted_max_lateral_m = rules["inserted_max_lateral_m"].as<double>();
+    o.rules.stuck_window_s = rules["stuck_window_s"].as<double>();
+    o.rules.stuck_progress_m = rules["stuck_progress_m"].as<double>();
+    for (const auto& kv : j["set"]) o.set.push_back({kv[0].as<std::string>(), kv[1].as<std::string>()});
+  } catch (const YAML::Exception& e) {
+    throw InputError(std::string("episode configuration: a field is missing or malformed (") + e.what() + ")");
   }
-  o.seed = j["seed"].as<std::uint64_t>(0);
-  const auto pair2 = [](const YAML::Node& n) { return Eigen::Vector2d(n[0].as<double>(), n[1].as<double>()); };
-  o.misalign_rad = pair2(j["misalign_rad"]);
-  o.offset_m = pair2(j["offset_m"]);
-  o.has_misalign = o.has_offset = true;
-  o.time_limit_s = j["time_limit_s"].as<double>();
-  o.settle_s = j["settle_s"].as<double>();
-  o.settle_push_N = j["settle_push_N"].as<double>();
-  o.budget_us = j["budget_us"].as<double>();
-  o.max_duration_s = 86400;
-  const YAML::Node rules = j["rules"];
-  o.rules.estop_force_N = rules["estop_force_N"].as<double>();
-  o.rules.estop_torque_Nm = rules["estop_torque_Nm"].as<double>();
-  o.rules.inserted_tolerance_m = rules["inserted_tolerance_m"].as<double>();
-  o.rules.inserted_max_lateral_m = rules["inserted_max_lateral_m"].as<double>();
-  o.rules.stuck_window_s = rules["stuck_window_s"].as<double>();
-  o.rules.stuck_progress_m = rules["stuck_progress_m"].as<double>();
-  for (const auto& kv : j["set"]) o.set.push_back({kv[0].as<std::string>(), kv[1].as<std::string>()});
   return o;
 }
 
