@@ -394,8 +394,24 @@ int exportResults(const std::string& db, const std::string& suite, const std::st
 }
 
 namespace {
+
+// Re-runs a stored episode from its configuration with a replay; returns the
+// replayed result. Warns when the build or the scene file differ from the row's.
 EpisodeResult replayRow(const StoredEpisode& row, const std::string& out, const std::string& library = "",
-                        bool warn = true);
+                        bool warn = true) {
+  std::string sha;
+  EpisodeOptions o = optionsFromConfig(row.config_json, &sha);
+  const ResolvedEpisode now = resolveEpisode(o);
+  if (warn && row.code_version != codeVersion())
+    std::fprintf(stderr, "replay: %s stored by %s, replayed by %s: the replay may differ\n", row.key.c_str(),
+                 row.code_version.c_str(), codeVersion());
+  if (warn && now.json.find(sha) == std::string::npos)
+    std::fprintf(stderr, "replay: the scene file %s changed since %s was stored\n", o.scene.c_str(), row.key.c_str());
+  o.replay_html = out;
+  o.replay_library = library;
+  o.replay_title = row.variant() + " on " + row.scene + " " + row.fit + " (" + row.key.substr(0, 12) + ")";
+  return runEpisode(o);
+}
 
 // The report's replays (out_dir/replays/KEY.html): every traced episode, and the
 // worst episode of each controller variant per scene, fit and size (a failure
@@ -655,26 +671,6 @@ int listControllers() {
 }
 
 
-namespace {
-
-// Re-runs a stored episode from its configuration with a replay; returns the
-// replayed result. Warns when the build or the scene file differ from the row's.
-EpisodeResult replayRow(const StoredEpisode& row, const std::string& out, const std::string& library, bool warn) {
-  std::string sha;
-  EpisodeOptions o = optionsFromConfig(row.config_json, &sha);
-  const ResolvedEpisode now = resolveEpisode(o);
-  if (warn && row.code_version != codeVersion())
-    std::fprintf(stderr, "replay: %s stored by %s, replayed by %s: the replay may differ\n", row.key.c_str(),
-                 row.code_version.c_str(), codeVersion());
-  if (warn && now.json.find(sha) == std::string::npos)
-    std::fprintf(stderr, "replay: the scene file %s changed since %s was stored\n", o.scene.c_str(), row.key.c_str());
-  o.replay_html = out;
-  o.replay_library = library;
-  o.replay_title = row.variant() + " on " + row.scene + " " + row.fit + " (" + row.key.substr(0, 12) + ")";
-  return runEpisode(o);
-}
-
-}  // namespace
 
 int replay(const std::string& db_path, const std::string& key, const std::string& out) {
   if (!fs::exists(db_path)) throw InputError("replay: " + db_path + ": no such results database");

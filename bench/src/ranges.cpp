@@ -23,8 +23,7 @@ const std::vector<Range>& episodeRanges() {
 }
 
 const Range& rangeOf(const std::string& field) {
-  for (const auto& r : episodeRanges())
-    if (field == r.field) return r;
+  if (const Range* r = findRange(episodeRanges(), field)) return *r;
   throw std::logic_error("no range for field '" + field + "'");
 }
 

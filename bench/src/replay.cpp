@@ -100,8 +100,7 @@ ReplayRecorder::ReplayRecorder(const scenes::PegInHoleScene& scene, double frame
 void ReplayRecorder::record(const scenes::PegInHoleScene& scene, const ReplayCycle& c) {
   if (c.t_s + 1e-9 < next_t_) return;
   next_t_ = c.t_s + period_s_;
-  auto& sim = const_cast<scenes::PegInHoleScene&>(scene).sim();
-  const scenes::Arm& arm = sim.arm();
+  const scenes::Arm& arm = scene.sim().arm();
   t_.push_back(c.t_s);
   for (const auto& l : links_) push(links_W_, Vector3(arm.linkPose(l).translation()));
   push(part_H_, scene.X_HP());

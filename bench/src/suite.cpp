@@ -11,6 +11,7 @@
 #include <set>
 
 #include "fitbench/bench/ranges.h"
+#include "fitbench/common/text.h"
 #include "fitbench/controllers/controller.h"
 #include "fitbench/meshes/iso286.h"
 #include "fitbench/scenes/yaml_reader.h"
@@ -148,7 +149,7 @@ std::map<std::string, YAML::Node> entries(const Reader& c, const YAML::Node& n, 
   std::map<std::string, YAML::Node> kv;
   for (const auto& e : n) {
     const std::string k = e.first.Scalar();
-    if (!kEpisodeKeys.count(k)) c.fail(e.first, where + "." + k, "unknown key (known: " + Reader::join(kEpisodeKeys) + ")");
+    if (!kEpisodeKeys.count(k)) c.fail(e.first, where + "." + k, "unknown key (known: " + joinComma(kEpisodeKeys) + ")");
     kv[k] = e.second;
   }
   return kv;

@@ -81,8 +81,7 @@ const std::vector<Range>& sceneRanges() {
 }
 
 const Range& sceneRangeOf(const std::string& key) {
-  for (const auto& r : sceneRanges())
-    if (key == r.field) return r;
+  if (const Range* r = findRange(sceneRanges(), key)) return *r;
   throw std::logic_error("no range for scene field '" + key + "'");
 }
 

@@ -20,10 +20,12 @@ YamlReader::YamlReader(std::string file, Raise raise, const std::vector<Range>* 
                        const std::vector<SceneOverride>* overrides)
     : file_(std::move(file)), raise_(raise), table_(table), overrides_(overrides) {}
 
-void YamlReader::fail(const std::string& what) const {
-  raise_(file_ + ": " + what);
-  throw InputError(file_ + ": " + what);  // a Raise that returned
+void YamlReader::raise(const std::string& message) const {
+  raise_(message);
+  throw InputError(message);  // a Raise that returned
 }
+
+void YamlReader::fail(const std::string& what) const { raise(file_ + ": " + what); }
 
 void YamlReader::fail(const YAML::Node& n, const std::string& field, const std::string& what) const {
   if (overrides_ && n.IsDefined() && n.Mark().line < 0) {  // a node an override made: name the override
@@ -32,9 +34,7 @@ void YamlReader::fail(const YAML::Node& n, const std::string& field, const std::
           field.rfind(it->key + "[", 0) == 0)
         fail("--set " + it->text() + ": " + field + ": " + what);
   }
-  const std::string msg = file_ + lineOf(n) + ": " + field + ": " + what;
-  raise_(msg);
-  throw InputError(msg);
+  raise(file_ + lineOf(n) + ": " + field + ": " + what);
 }
 
 namespace {
@@ -62,9 +62,7 @@ YAML::Node YamlReader::load() const {
   } catch (const YAML::BadFile&) {
     fail("cannot open the file");
   } catch (const YAML::Exception& e) {
-    const std::string msg = file_ + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg;
-    raise_(msg);
-    throw InputError(msg);
+    raise(file_ + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
   }
   if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);
   rejectDuplicates(*this, root);
@@ -77,14 +75,12 @@ YAML::Node YamlReader::child(const YAML::Node& map, const std::string& key) {
   return m[key];
 }
 
-std::string YamlReader::join(const std::set<std::string>& keys) { return joinComma(keys); }
-
 void YamlReader::known(const YAML::Node& map, const std::string& prefix, const std::set<std::string>& keys) const {
   if (!map.IsDefined() || map.IsNull()) return;
   if (!map.IsMap()) fail(map, prefix, "expected a mapping");
   for (const auto& kv : map) {
     const std::string k = kv.first.Scalar();
-    if (!keys.count(k)) fail(kv.first, prefix.empty() ? k : prefix + "." + k, "unknown key (known: " + join(keys) + ")");
+    if (!keys.count(k)) fail(kv.first, prefix.empty() ? k : prefix + "." + k, "unknown key (known: " + joinComma(keys) + ")");
   }
 }
 
@@ -102,13 +98,10 @@ double YamlReader::number(const YAML::Node& n, const std::string& field) const {
 
 double YamlReader::number(const YAML::Node& n, const std::string& field, const Range& range) const {
   const double x = number(n, field);
-  if (!inRange(range, x, range.hi)) {
-    try {
-      checkRange(range, x);
-    } catch (const RangeError& e) {
-      const std::string msg = e.what();
-      fail(n, field, msg.substr(msg.find(": ") + 2));  // the message after "FIELD: "
-    }
+  try {
+    checkRange(range, x, 0, field);
+  } catch (const RangeError& e) {
+    fail(n, field, std::string(e.what()).substr(field.size() + 2));  // the message after "FIELD: "
   }
   return x;
 }
@@ -135,9 +128,7 @@ std::uint64_t YamlReader::seed(const YAML::Node& n, const std::string& field) co
 }
 
 const Range& YamlReader::rangeOf(const std::string& field) const {
-  if (table_)
-    for (const auto& r : *table_)
-      if (field == r.field) return r;
+  if (const Range* r = table_ ? findRange(*table_, field) : nullptr) return *r;
   throw std::logic_error("YamlReader: no range for '" + field + "'");
 }
 

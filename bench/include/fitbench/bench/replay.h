@@ -51,7 +51,7 @@ class ReplayRecorder {
   double target_depth_m_, clearance_m_;
   std::vector<double> t_, links_W_, part_H_, wrench_W_, sensor_W_, depth_, f_, tq_, dhat_, turns_, torque_, latch_;
   std::vector<std::vector<double>> contacts_P_;  // per frame: p_P (3), n_P (3), force
-  mutable std::vector<scenes::ContactSample> scratch_;
+  std::vector<scenes::ContactSample> scratch_;
 };
 
 // Writes three.js, its OrbitControls and the viewer into `dir` (for replays

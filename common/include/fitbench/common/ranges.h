@@ -45,6 +45,13 @@ inline std::string rangeInterval(const Range& r, double hi) {
          r.unit;
 }
 
+// The row of `field` in `table`, or nullptr.
+inline const Range* findRange(const std::vector<Range>& table, const std::string& field) {
+  for (const auto& r : table)
+    if (field == r.field) return &r;
+  return nullptr;
+}
+
 inline bool inRange(const Range& r, double value, double hi) {
   return std::isfinite(value) && (r.lo_open ? value > r.lo : value >= r.lo) && value <= hi &&
          (!r.integer || value == std::floor(value));

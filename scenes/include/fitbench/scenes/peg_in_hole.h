@@ -117,6 +117,7 @@ class PegInHoleScene {
   ~PegInHoleScene();
 
   Simulation& sim() { return *sim_; }
+  const Simulation& sim() const { return *sim_; }
   const PegInHoleConfig& config() const { return config_; }
   const meshes::PartPair& parts() const { return parts_; }  // the pair's geometry (its meshes: the parts)
   const MatingPair& pair() const { return *pair_; }          // what the pair is and does

@@ -48,6 +48,7 @@ class Simulation {
 
   PhysicsWorld& world() { return *world_; }
   Arm& arm() { return *arm_; }
+  const Arm& arm() const { return *arm_; }
   FtSensor& sensor() { return *sensor_; }
   const SimulationConfig& config() const { return config_; }
   std::shared_ptr<const controllers::RobotModel> controllerModel() const { return model_; }

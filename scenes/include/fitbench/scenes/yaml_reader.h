@@ -41,7 +41,6 @@ class YamlReader {
 
   // map[key], or an undefined node when the map or the key is absent (never inserts).
   static YAML::Node child(const YAML::Node& map, const std::string& key);
-  static std::string join(const std::set<std::string>& keys);
   // Every key of `map` is one of `keys` (an absent or null map passes).
   void known(const YAML::Node& map, const std::string& prefix, const std::set<std::string>& keys) const;
 
@@ -66,6 +65,7 @@ class YamlReader {
                    const std::string& def) const;
 
  private:
+  [[noreturn]] void raise(const std::string& message) const;  // the caller's error type, else InputError
   const Range& rangeOf(const std::string& field) const;
   std::string file_;
   Raise raise_;
