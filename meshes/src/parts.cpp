@@ -11,6 +11,7 @@ namespace fitbench::meshes {
 namespace {
 
 constexpr double kFar = 10.0;  // [m] extent of virtual profile edges
+constexpr double kInsideMargin = 1e-9;  // [m] mayBeInside()'s margin
 
 // A closed loop of surface points at height z: a circle of radius u, or a square
 // of half-side u (points found by projecting the circle's angles onto it).
@@ -189,6 +190,12 @@ class Peg final : public StackedPart {
   double signedDistance(const Vector3& p, Vector3* g) const override {
     return square_ ? squareDistance(profile_, p, g) : revolvedDistance(profile_, p, g);
   }
+  // The peg's material lies within its prism or cylinder.
+  bool mayBeInside(const Vector3& c, double radius_m) const override {
+    const double h = g_.size_m / 2 + kInsideMargin + radius_m, m = kInsideMargin + radius_m;
+    if (!(c.z() > -m && c.z() < g_.length_m + m)) return false;
+    return square_ ? std::abs(c.x()) < h && std::abs(c.y()) < h : c.x() * c.x() + c.y() * c.y() < h * h;
+  }
   Eigen::AlignedBox3d bounds() const override {
     const double h = g_.size_m / 2;
     return {Vector3(-h, -h, 0), Vector3(h, h, g_.length_m)};
@@ -245,6 +252,25 @@ class HoleBlock final : public StackedPart {
     }
     if (g) *g = -g_cav;
     return -d_cav;
+  }
+  // The block's distance jumps on the cavity profile's closing edge (the 45° line
+  // out of the chamfer's outer rim, above the top face), so the bound is the
+  // box's distance alone: 1-Lipschitz, and never above the block's.
+  double distanceLowerBound(const Vector3& c, double radius_m) const override {
+    const Vector3 half(g_.block_width_m / 2, g_.block_width_m / 2, g_.block_height_m / 2);
+    const Vector3 q = (c - Vector3(0, 0, -g_.block_height_m / 2)).cwiseAbs() - half;
+    const double outside = q.cwiseMax(0.0).norm();
+    return (outside > 0 ? outside : q.maxCoeff()) - radius_m;
+  }
+  // Outside the block's box, or in the bore below its chamfer, is no material.
+  bool mayBeInside(const Vector3& c, double radius_m) const override {
+    const double W = g_.block_width_m / 2 + kInsideMargin + radius_m, m = kInsideMargin + radius_m;
+    if (!(std::abs(c.x()) < W && std::abs(c.y()) < W && c.z() < m && c.z() > -g_.block_height_m - m)) return false;
+    const double h = g_.size_m / 2 - m;
+    if (!(h > 0)) return true;
+    const bool in_bore = c.z() > -g_.depth_m + m &&
+                         (square_ ? std::abs(c.x()) < h && std::abs(c.y()) < h : c.x() * c.x() + c.y() * c.y() < h * h);
+    return !in_bore;
   }
   Eigen::AlignedBox3d bounds() const override {
     const double W = g_.block_width_m / 2;

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -155,6 +156,17 @@ class ThreadedPart final : public Part {
     if (!screw_) take(r - outer_r_, Vector3(cx, cy, 0));
     if (grad) *grad = g;
     return d;
+  }
+
+  // The thread's term is a distance in (ζ, r) with ζ = z − P θ / 2π, so a step s
+  // around the axis at radius r moves ζ by P s / 2π r: the distance's Lipschitz
+  // constant is √(1 + (P / 2π r)²) at the ball's smallest radius (the end planes
+  // and cones are 1-Lipschitz). No bound for a ball that reaches the axis.
+  double distanceLowerBound(const Vector3& c, double radius_m) const override {
+    const double r_min = std::sqrt(c.x() * c.x() + c.y() * c.y()) - radius_m;
+    if (!(r_min > 0)) return -std::numeric_limits<double>::infinity();
+    const double k = f_.P / (2 * M_PI * r_min);
+    return signedDistance(c, nullptr) - std::sqrt(1 + k * k) * radius_m;
   }
 
   TriangleMesh mesh() const override {

@@ -23,58 +23,24 @@ constexpr int kLeafSize = 16;
 ContactStats& gradedContactStats() { return g_stats; }
 void resetGradedContactStats() { g_stats = ContactStats{}; }
 
+namespace {
+// Concave samples can never be the deepest point against the mate's convex or
+// flat features, which are sampled themselves: drop them.
+std::vector<Vector3> convexSamples(const meshes::Part& part, const ContactSettings& settings) {
+  std::vector<Vector3> out;
+  for (const auto& s : part.surfaceSamples(settings.sample_spacing_around_m, settings.sample_spacing_along_m))
+    if (!s.concave) out.push_back(s.p);
+  return out;
+}
+}  // namespace
+
 GradedPartShape::GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP,
                                  const ContactSettings& settings)
-    : part_(std::move(part)), X_CP_(X_CP), settings_(settings),
-      samples_(part_->surfaceSamples(settings.sample_spacing_around_m, settings.sample_spacing_along_m)) {
+    : part_(std::move(part)), X_CP_(X_CP), settings_(settings), samples_(convexSamples(*part_, settings), kLeafSize) {
   m_shapeType = CUSTOM_CONCAVE_SHAPE_TYPE;
-  // Concave samples can never be the deepest point against the mate's convex or
-  // flat features, which are sampled themselves: drop them.
-  samples_.erase(std::remove_if(samples_.begin(), samples_.end(), [](const meshes::SurfacePoint& s) { return s.concave; }),
-                 samples_.end());
-  if (!samples_.empty()) build(0, static_cast<int>(samples_.size()));
 }
 
 GradedPartShape::~GradedPartShape() = default;
-
-int GradedPartShape::build(int begin, int end) {
-  Node node;
-  node.begin = begin;
-  node.end = end;
-  for (int i = begin; i < end; ++i) node.box.extend(samples_[i].p);
-  const int index = static_cast<int>(nodes_.size());
-  nodes_.push_back(node);
-  if (end - begin > kLeafSize) {
-    int axis;
-    (node.box.max() - node.box.min()).maxCoeff(&axis);
-    const int mid = (begin + end) / 2;
-    std::nth_element(samples_.begin() + begin, samples_.begin() + mid, samples_.begin() + end,
-                     [axis](const meshes::SurfacePoint& a, const meshes::SurfacePoint& b) { return a.p(axis) < b.p(axis); });
-    const int l = build(begin, mid);
-    const int r = build(mid, end);
-    nodes_[index].left = l;
-    nodes_[index].right = r;
-  }
-  return index;
-}
-
-void GradedPartShape::query(const Eigen::AlignedBox3d& box, std::vector<int>& out) const {
-  if (nodes_.empty()) return;
-  int stack[64];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (!n.box.intersects(box)) continue;
-    if (n.left < 0) {
-      for (int i = n.begin; i < n.end; ++i)
-        if (box.contains(samples_[i].p)) out.push_back(i);
-    } else {
-      stack[top++] = n.left;
-      stack[top++] = n.right;
-    }
-  }
-}
 
 void GradedPartShape::getAabb(const btTransform& t, btVector3& aabbMin, btVector3& aabbMax) const {
   const Eigen::AlignedBox3d b = part_->bounds();
@@ -210,17 +176,18 @@ class GradedPairAlgorithm : public btCollisionAlgorithm {
     for (int c = 0; c < 8; ++c) box.extend(X_FT * mate.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
     box.min().array() -= threshold;
     box.max().array() += threshold;
+    const meshes::Part& mate_part = to.part();
     indices_.clear();
-    from.query(box, indices_);
+    from.samples().forEachIn(box, [](const Vector3&, double) { return true; }, [&](int i) { indices_.push_back(i); });
     g_stats.evaluated += static_cast<long>(indices_.size());
-    const auto& samples = from.samples();
+    const auto& samples = from.samples().samples();
     for (int i : indices_) {
-      const Vector3 p_T = X_TF * samples[i].p;
+      const Vector3 p_T = X_TF * samples[i];
       Vector3 n_T;
-      const double d = to.part().signedDistance(p_T, &n_T);
+      const double d = mate_part.signedDistance(p_T, &n_T);
       if (d >= threshold) continue;
-      const double closing = -(p_T - X_TF_prev * samples[i].p).dot(n_T);
-      const Vector3 p_W = X_WF * samples[i].p;
+      const double closing = -(p_T - X_TF_prev * samples[i]).dot(n_T);
+      const Vector3 p_W = X_WF * samples[i];
       const Vector3 n_W = X_WT.linear() * n_T;  // outward normal of `to`
       Candidate c;
       if (side == 0) {  // `to` is B: normal on B, point on B is the closest surface point

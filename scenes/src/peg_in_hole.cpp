@@ -86,11 +86,13 @@ PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) 
 
   // Probes for the geometric penetration: dense samples of the peg, and of the
   // block near the hole.
-  peg_probe_ = peg_->surfaceSamples(config.penetration_spacing_m);
+  peg_probe_ = SampleTree(positions(peg_->surfaceSamples(config.penetration_spacing_m)));
   const double reach = parts_.hole_geometry.size_m / 2 + parts_.hole_geometry.chamfer_m + 1e-3;
+  std::vector<Vector3> near_hole;
   for (const auto& s : block_->surfaceSamples(config.penetration_spacing_m))
     if (std::abs(s.p.x()) < reach && std::abs(s.p.y()) < reach && s.p.z() > -parts_.hole_geometry.depth_m - 1e-3)
-      block_probe_.push_back(s);
+      near_hole.push_back(s.p);
+  block_probe_ = SampleTree(std::move(near_hole));
   updateState(true);
 }
 
@@ -115,19 +117,28 @@ void PegInHoleScene::contacts(std::vector<ContactSample>& out) const {
 
 double PegInHoleScene::measurePenetration() const {
   const Isometry3 X_HP_now = X_HP();
-  const Isometry3 X_PH = X_HP_now.inverse();
   double d_min = 0.0;
-  // A point outside the other part's bounding box cannot be inside it: skip its
-  // distance query (most of the peg is above the block early in an episode).
-  const auto block_box = block_->bounds(), peg_box = peg_->bounds();
-  for (const auto& s : peg_probe_) {
-    const Vector3 p = X_HP_now * s.p;
-    if (block_box.contains(p)) d_min = std::min(d_min, block_->signedDistance(p));
-  }
-  for (const auto& s : block_probe_) {
-    const Vector3 p = X_PH * s.p;
-    if (peg_box.contains(p)) d_min = std::min(d_min, peg_->signedDistance(p));
-  }
+  // Each part's probe samples in the other's distance. Only samples that may lie
+  // inside the other part are evaluated: not those outside its bounding box (most
+  // of the peg is above the block early in an episode), nor those in a group of
+  // the tree that cannot reach its material (Part::mayBeInside), which leaves the
+  // minimum as it is.
+  auto probe = [&d_min](const SampleTree& tree, const Isometry3& X_MS, const meshes::Part& mate) {
+    const Eigen::AlignedBox3d mate_box = mate.bounds();
+    const Isometry3 X_SM = X_MS.inverse();
+    Eigen::AlignedBox3d box_S;  // the mate's box in the samples' frame (a superset)
+    for (int c = 0; c < 8; ++c) box_S.extend(X_SM * mate_box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    box_S.min().array() -= 1e-9;
+    box_S.max().array() += 1e-9;
+    tree.forEachIn(
+        box_S, [&](const Vector3& centre, double radius) { return mate.mayBeInside(X_MS * centre, radius); },
+        [&](int i) {
+          const Vector3 p = X_MS * tree.samples()[i];
+          if (mate_box.contains(p) && mate.mayBeInside(p, 0)) d_min = std::min(d_min, mate.signedDistance(p));
+        });
+  };
+  probe(peg_probe_, X_HP_now, *block_);
+  probe(block_probe_, X_HP_now.inverse(), *peg_);
   return -d_min;
 }
 

@@ -11,7 +11,10 @@
 // is the outward normal. It is exact for round parts everywhere and for square
 // parts wherever one face is closest; above a hole's entry, where the block has no
 // material, it is a lower bound of the distance to the rim (never reports a
-// contact that is not there). surfaceSamples() gives points with outward normals
+// contact that is not there). One exception, measured (tests/meshes/
+// distance_bounds_test.cpp): above the top face just outside the chamfer's outer
+// rim, within 45° of it, the block reports the distance to the rim, up to √2
+// times the distance to the face, and jumps on that 45° line. surfaceSamples() gives points with outward normals
 // on every face, rim and edge at a stated spacing.
 #pragma once
 
@@ -41,6 +44,22 @@ class Part {
   virtual ~Part() = default;
   virtual std::string kind() const = 0;
   virtual double signedDistance(const Vector3& p, Vector3* gradient = nullptr) const = 0;
+  // A lower bound of signedDistance() over the ball of `radius_m` around `centre`
+  // (-inf: none). The default is sd(centre) - radius, which holds where the
+  // distance is 1-Lipschitz (min and max of distances to faces, profiles revolved
+  // or placed on the sides); parts where it is not (threads, hole blocks)
+  // override it.
+  virtual double distanceLowerBound(const Vector3& centre, double radius_m) const {
+    return signedDistance(centre) - radius_m;
+  }
+  // False only if signedDistance() >= 0 everywhere in the ball of `radius_m`
+  // around `centre` (0: the point): a cheap test that lets a search for points
+  // inside the part skip most distances. The default asks distanceLowerBound();
+  // parts override it with a superset of their material, grown by 1 nm so that it
+  // stays one through rounding.
+  virtual bool mayBeInside(const Vector3& centre, double radius_m = 0) const {
+    return distanceLowerBound(centre, radius_m) < 0;
+  }
   virtual TriangleMesh mesh() const = 0;
   // Points on the surface, at most `spacing_m` apart along every rim and face.
   std::vector<SurfacePoint> surfaceSamples(double spacing_m) const { return surfaceSamples(spacing_m, spacing_m); }

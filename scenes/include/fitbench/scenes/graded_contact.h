@@ -9,7 +9,8 @@
 //
 //   1. surface samples of A (points with normals on rims, edges and faces) that lie
 //      inside B's bounds are evaluated in B's exact signed distance, and vice versa
-//      (a bounding-volume tree over each part's samples culls the rest);
+//      (a bounding-volume tree over each part's samples culls the rest, and the
+//      groups whose distance bound is beyond the threshold: sample_tree.h);
 //   2. every sample closer than `threshold_m` is a candidate contact at the exact
 //      closest point with B's exact normal; a positive distance makes it
 //      speculative, so fast approaches do not tunnel;
@@ -31,6 +32,7 @@
 
 #include "fitbench/common/types.h"
 #include "fitbench/meshes/part.h"
+#include "fitbench/scenes/sample_tree.h"
 
 namespace fitbench::scenes {
 
@@ -59,10 +61,8 @@ class GradedPartShape : public btCollisionShape {
   const Isometry3& X_CP() const { return X_CP_; }
   const ContactSettings& settings() const { return settings_; }
 
-  // Samples in the part frame and the indices of those inside an axis-aligned box
-  // (part frame).
-  const std::vector<meshes::SurfacePoint>& samples() const { return samples_; }
-  void query(const Eigen::AlignedBox3d& box_P, std::vector<int>& out) const;
+  // The contact samples in the part frame, in a tree for queries.
+  const SampleTree& samples() const { return samples_; }
 
   void getAabb(const btTransform& t, btVector3& aabbMin, btVector3& aabbMax) const override;
   void setLocalScaling(const btVector3& s) override { scaling_ = s; }
@@ -73,18 +73,10 @@ class GradedPartShape : public btCollisionShape {
   btScalar getMargin() const override { return margin_; }
 
  private:
-  struct Node {
-    Eigen::AlignedBox3d box;
-    int begin, end;      // sample range (leaves)
-    int left = -1, right = -1;
-  };
-  int build(int begin, int end);
-
   std::shared_ptr<const meshes::Part> part_;
   Isometry3 X_CP_;
   ContactSettings settings_;
-  std::vector<meshes::SurfacePoint> samples_;
-  std::vector<Node> nodes_;
+  SampleTree samples_;
   btVector3 scaling_{1, 1, 1};
   btScalar margin_ = 0;
 };
@@ -93,7 +85,7 @@ class GradedPartShape : public btCollisionShape {
 struct ContactStats {
   long candidates = 0;   // samples closer than the threshold
   long contacts = 0;     // after reduction
-  long evaluated = 0;    // signed-distance evaluations
+  long evaluated = 0;    // signed-distance evaluations of samples
 };
 ContactStats& gradedContactStats();  // accumulated since the last reset
 void resetGradedContactStats();

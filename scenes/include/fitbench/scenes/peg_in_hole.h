@@ -155,7 +155,7 @@ class PegInHoleScene {
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<GradedPartShape> block_shape_;
   std::unique_ptr<btCollisionObject> block_object_;
-  std::vector<meshes::SurfacePoint> peg_probe_, block_probe_;
+  SampleTree peg_probe_, block_probe_;  // dense samples for measurePenetration()
   InsertionState state_;
   double max_penetration_ = 0;
   double max_insertion_force_N_ = 0;
