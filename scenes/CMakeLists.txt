@@ -2,6 +2,7 @@
 add_library(fitbench_scenes
   src/physics_world.cpp
   src/multibody_contact_solver.cpp
+  src/multibody_rows.cpp
   src/arm.cpp
   src/compliance.cpp
   src/force_elements.cpp
@@ -30,3 +31,6 @@ target_link_libraries(fitbench_scenes
 # tests and microbenchmarks in the build tree read it directly.
 target_compile_definitions(fitbench_scenes PRIVATE FITBENCH_SOURCE_DATA_DIR="${FITBENCH_DATA_DIR}"
                            PUBLIC $<BUILD_INTERFACE:FITBENCH_DATA_DIR="${FITBENCH_DATA_DIR}">)
+# Bullet's row arithmetic, rounded as Debian's Bullet rounds it (built for the
+# baseline ISA, so without fused multiply-adds): multibody_rows.cpp.
+set_source_files_properties(src/multibody_rows.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

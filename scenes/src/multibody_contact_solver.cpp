@@ -58,10 +58,18 @@ btScalar MultiBodyContactSolver::solveSingleIteration(int iteration, btCollision
                                                       btTypedConstraint** constraints, int numConstraints,
                                                       const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
   ++iterations_;
-  if (soft_.empty())
-    return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds, numManifolds,
-                                                             constraints, numConstraints, info, debugDrawer);
-  if (!coupled_)
+  // Bullet's own iteration serves the modes other than implicit-cone friction.
+  const bool cone_mode =
+      (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) && !(info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION);
+  auto bullet_iteration = [&] {
+    return cone_mode && fast_iterations_ ? bulletIteration(iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints,
+                                       info, debugDrawer)
+                     : btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds,
+                                                                         numManifolds, constraints, numConstraints, info,
+                                                                         debugDrawer);
+  };
+  if (soft_.empty()) return bullet_iteration();
+  if (!coupled_)  // only outside the implicit-cone mode (convertContacts)
     return btMax(btScalar(soft_.iterate(m_data)),
                  btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds, numManifolds,
                                                                    constraints, numConstraints, info, debugDrawer));
@@ -83,7 +91,7 @@ btScalar MultiBodyContactSolver::solveSingleIteration(int iteration, btCollision
     if (k)
       square(resolveCoupled(c, *k));
     else
-      bullet(resolveSingleConstraintRowGeneric(c));
+      bullet(fast_iterations_ ? resolveRowExact(c) : resolveSingleConstraintRowGeneric(c));
   };
   const int n_other = m_multiBodyNonContactConstraints.size();
   for (int i = 0; i < info.m_numNonContactInnerIterations; ++i)
@@ -104,7 +112,7 @@ btScalar MultiBodyContactSolver::solveSingleIteration(int iteration, btCollision
     if (normal > 0) {
       c.m_lowerLimit = -c.m_friction * normal;
       c.m_upperLimit = c.m_friction * normal;
-      bullet(resolveSingleConstraintRowGeneric(c));
+      bullet(fast_iterations_ ? resolveRowExact(c) : resolveSingleConstraintRowGeneric(c));
     }
   }
   auto cone = [&](btMultiBodyConstraintArray& rows, bool coupled) {
@@ -121,7 +129,7 @@ btScalar MultiBodyContactSolver::solveSingleIteration(int iteration, btCollision
       if (ka || kb)
         square(resolveCoupledCone(a, ka, b, kb));
       else
-        bullet(resolveConeFrictionConstraintRows(a, b));
+        bullet(fast_iterations_ ? resolveConeExact(a, b) : resolveConeFrictionConstraintRows(a, b));
     }
   };
   cone(m_multiBodyTorsionalFrictionContactConstraints, false);

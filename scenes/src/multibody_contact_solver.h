@@ -13,7 +13,8 @@
 // Bullet's setupMultiBodyContactConstraint; every other manifold (two
 // multibodies, rolling or spinning friction, cached friction directions) goes
 // to Bullet's own set-up. The compliant elements' rows, if any, are solved as
-// one block (soft_block.h).
+// one block (soft_block.h). The iterations are Bullet's, with its rows inlined
+// and rounded as Bullet rounds them (multibody_rows.cpp).
 #pragma once
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -26,6 +27,9 @@ namespace fitbench::scenes {
 
 class MultiBodyContactSolver : public btMultiBodyConstraintSolver {
  public:
+  // fast_iterations: Bullet's iteration and rows as in multibody_rows.cpp (the
+  // same values); false: Bullet's own.
+  explicit MultiBodyContactSolver(bool fast_iterations = true) : fast_iterations_(fast_iterations) {}
   // Rows set up through the fast path since construction (for tests).
   long fastRows() const { return fast_rows_; }
   long iterations() const { return iterations_; }  // solver iterations since construction
@@ -53,6 +57,21 @@ class MultiBodyContactSolver : public btMultiBodyConstraintSolver {
   void setupRow(btMultiBodySolverConstraint& c, const LinkBasis& basis, bool mb_is_A, const btVector3& normal,
                 btManifoldPoint& cp, const btContactSolverInfo& info, bool is_friction);
 
+  // Bullet's iteration and row solves with the same arithmetic, faster
+  // (multibody_rows.cpp, compiled without floating-point contraction).
+  struct RowSides {
+    int ndof_a = 0, ndof_b = 0;
+    btSolverBody* body_a = nullptr;
+    btSolverBody* body_b = nullptr;
+  };
+  btScalar bulletIteration(int iteration, btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                           int numManifolds, btTypedConstraint** constraints, int numConstraints,
+                           const btContactSolverInfo& info, btIDebugDraw* debugDrawer);
+  btScalar rowSum(const btMultiBodySolverConstraint& c, RowSides& s);  // the row's impulse change before clamping
+  void applyExact(const btMultiBodySolverConstraint& c, const RowSides& s, btScalar delta);
+  btScalar resolveRowExact(btMultiBodySolverConstraint& c);
+  btScalar resolveConeExact(btMultiBodySolverConstraint& a, btMultiBodySolverConstraint& b);
+
   // The coupled iteration's rows (soft_block.h), in Bullet's conventions.
   btScalar rowVelocity(const btMultiBodySolverConstraint& c);  // J Δv
   void applyRow(const btMultiBodySolverConstraint& c, const SoftBlock::Coupling* k, btScalar dl);
@@ -68,6 +87,7 @@ class MultiBodyContactSolver : public btMultiBodyConstraintSolver {
   long iterations_ = 0;
   SoftBlock soft_;
   bool coupled_ = false, stale_ = true;
+  bool fast_iterations_ = true;
 };
 
 }  // namespace fitbench::scenes

@@ -10,7 +10,7 @@ PhysicsWorld::PhysicsWorld(const SolverSettings& s)
     : config_(std::make_unique<btDefaultCollisionConfiguration>()),
       dispatcher_(std::make_unique<btCollisionDispatcher>(config_.get())),
       broadphase_(std::make_unique<btDbvtBroadphase>()),
-      solver_(s.fast_contact_rows ? std::make_unique<MultiBodyContactSolver>()
+      solver_(s.fast_contact_rows ? std::make_unique<MultiBodyContactSolver>(s.fast_iterations)
                                   : std::make_unique<btMultiBodyConstraintSolver>()),
       world_(std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
                                                          config_.get())) {

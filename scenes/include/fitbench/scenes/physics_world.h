@@ -25,6 +25,10 @@ struct SolverSettings {
   // per-link unit responses instead of Bullet's per-row chain walks (same rows,
   // docs/contact.md, "Contact rows"); false: Bullet's own set-up.
   bool fast_contact_rows = true;
+  // With fast_contact_rows: Bullet's solver iteration with its rows inlined and
+  // no-op updates skipped, bit-identical to Bullet's own (docs/contact.md,
+  // "Solver iterations"); false: Bullet's own iteration.
+  bool fast_iterations = true;
 };
 
 class PhysicsWorld {
