@@ -26,6 +26,20 @@ inline void addScaled(btScalar* v, const btScalar* u, btScalar a, int n) {
   for (int i = 0; i < n; ++i) v[i] += u[i] * a;
 }
 
+// The row's new impulse `sum` clamped to [lo, hi] as Bullet clamps it; `delta`
+// becomes the change actually made when a limit is hit.
+inline void clampImpulse(btMultiBodySolverConstraint& c, btScalar sum, btScalar lo, btScalar hi, btScalar& delta) {
+  if (sum < lo) {
+    delta = lo - c.m_appliedImpulse;
+    c.m_appliedImpulse = lo;
+  } else if (sum > hi) {
+    delta = hi - c.m_appliedImpulse;
+    c.m_appliedImpulse = hi;
+  } else {
+    c.m_appliedImpulse = sum;
+  }
+}
+
 }  // namespace
 
 btScalar MultiBodyContactSolver::rowSum(const btMultiBodySolverConstraint& c, RowSides& s) {
@@ -73,16 +87,7 @@ void MultiBodyContactSolver::applyExact(const btMultiBodySolverConstraint& c, co
 btScalar MultiBodyContactSolver::resolveRowExact(btMultiBodySolverConstraint& c) {
   RowSides s;
   btScalar delta = rowSum(c, s);
-  const btScalar sum = btScalar(c.m_appliedImpulse) + delta;
-  if (sum < c.m_lowerLimit) {
-    delta = c.m_lowerLimit - c.m_appliedImpulse;
-    c.m_appliedImpulse = c.m_lowerLimit;
-  } else if (sum > c.m_upperLimit) {
-    delta = c.m_upperLimit - c.m_appliedImpulse;
-    c.m_appliedImpulse = c.m_upperLimit;
-  } else {
-    c.m_appliedImpulse = sum;
-  }
+  clampImpulse(c, btScalar(c.m_appliedImpulse) + delta, c.m_lowerLimit, c.m_upperLimit, delta);
   applyExact(c, s, delta);
   return delta / c.m_jacDiagABInv;
 }
@@ -102,24 +107,8 @@ btScalar MultiBodyContactSolver::resolveConeExact(btMultiBodySolverConstraint& a
     const btScalar angle = btAtan2(sum_a, sum_b);
     const btScalar clip_a = btFabs(a.m_lowerLimit * btSin(angle));
     const btScalar clip_b = btFabs(b.m_lowerLimit * btCos(angle));
-    if (sum_a < -clip_a) {
-      delta_a = -clip_a - a.m_appliedImpulse;
-      a.m_appliedImpulse = -clip_a;
-    } else if (sum_a > clip_a) {
-      delta_a = clip_a - a.m_appliedImpulse;
-      a.m_appliedImpulse = clip_a;
-    } else {
-      a.m_appliedImpulse = sum_a;
-    }
-    if (sum_b < -clip_b) {
-      delta_b = -clip_b - b.m_appliedImpulse;
-      b.m_appliedImpulse = -clip_b;
-    } else if (sum_b > clip_b) {
-      delta_b = clip_b - b.m_appliedImpulse;
-      b.m_appliedImpulse = clip_b;
-    } else {
-      b.m_appliedImpulse = sum_b;
-    }
+    clampImpulse(a, sum_a, -clip_a, clip_a, delta_a);
+    clampImpulse(b, sum_b, -clip_b, clip_b, delta_b);
   } else {
     a.m_appliedImpulse = sum_a;
     b.m_appliedImpulse = sum_b;
