@@ -8,9 +8,12 @@ bookkeeping columns (key, code version, dates, trace path) are not physics and
 are skipped. Exit 0: the same episodes with identical results; 1: differences
 (listed); 2: bad input. --ignore-scene-text matches episodes without the hash
 of their scene file's text (scene_sha), for an edit of a scene file that leaves
-its values alone (a comment): check that with the diff.
+its values alone (a comment): check that with the diff. --summary adds, for a
+change meant to move results by rounding only, the episodes whose outcome
+changed and, per metric column, how many episodes differ and the median and
+largest relative difference |a - b| / max(|a|, |b|).
 
-  tools/compare_results.py BEFORE.db AFTER.db [--suite NAME] [--ignore-scene-text]
+  tools/compare_results.py BEFORE.db AFTER.db [--suite NAME] [--ignore-scene-text] [--summary]
 """
 import argparse
 import json
@@ -42,12 +45,35 @@ def load(path, suite, ignore_scene_text=False):
     return rows
 
 
+def summarize(before, after):
+    both = sorted(set(before) & set(after))
+    moved = [i for i in both if before[i].get("outcome") != after[i].get("outcome")]
+    print(f"outcome changed in {len(moved)} of {len(both)} episodes")
+    for i in moved:
+        print(f"  {before[i].get('outcome')} -> {after[i].get('outcome')}: {i}")
+    columns = sorted({k for i in both for k, v in before[i].items()
+                      if isinstance(v, float) and not isinstance(v, bool)})
+    for k in columns:
+        rel = []
+        for i in both:
+            v, w = before[i].get(k), after[i].get(k)
+            if not isinstance(v, (int, float)) or not isinstance(w, (int, float)) or v != v or w != w:
+                continue
+            scale = max(abs(v), abs(w))
+            rel.append(abs(v - w) / scale if scale > 0 else 0.0)
+        differing = sorted(r for r in rel if r > 0)
+        if differing:
+            median = differing[len(differing) // 2]
+            print(f"  {k}: {len(differing)} of {len(rel)} differ, median {median:.2e}, largest {differing[-1]:.2e}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("before")
     ap.add_argument("after")
     ap.add_argument("--suite")
     ap.add_argument("--ignore-scene-text", action="store_true")
+    ap.add_argument("--summary", action="store_true")
     a = ap.parse_args()
     before = load(a.before, a.suite, a.ignore_scene_text)
     after = load(a.after, a.suite, a.ignore_scene_text)
@@ -65,6 +91,8 @@ def main():
     for p in problems[:50]:
         print(p)
     n = len(set(before) & set(after))
+    if a.summary:
+        summarize(before, after)
     print(f"compare_results: {n} episodes in both, {len(problems)} differences")
     return 1 if problems else 0
 

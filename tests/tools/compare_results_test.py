@@ -49,6 +49,21 @@ class CompareResults(unittest.TestCase):
         self.assertEqual(r.returncode, 1)
         self.assertIn("depth_m", r.stdout)
 
+    def test_the_summary_gives_relative_differences_and_outcome_changes(self):
+        before = make_db([(A, "v1", 0.001, 1.0), (B, "v1", 0.002, 1.0)])
+        after = make_db([(A, "v2", 0.0011, 1.0), (B, "v2", 0.002, 1.0)])
+        r = run(before, after, "--summary")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("outcome changed in 0 of 2 episodes", r.stdout)
+        self.assertIn("depth_m: 1 of 2 differ, median 9.09e-02, largest 9.09e-02", r.stdout)
+        con = sqlite3.connect(after)
+        con.execute("UPDATE episodes SET outcome = 'success' WHERE depth_m = 0.002")
+        con.commit()
+        con.close()
+        r = run(before, after, "--summary")
+        self.assertIn("outcome changed in 1 of 2 episodes", r.stdout)
+        self.assertIn("estop -> success", r.stdout)
+
     def test_a_missing_episode_is_reported(self):
         before = make_db([(A, "v1", 0.001, 1.0), (B, "v1", 0.002, 1.0)])
         after = make_db([(A, "v2", 0.001, 1.0)])
