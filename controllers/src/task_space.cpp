@@ -98,14 +98,29 @@ void TaskSpaceLayer::computeTaskRotation() {
   R_BK_ = opt_.task_frame == TaskFrame::kBase ? Matrix3::Identity() : Matrix3(data_->X_BT.linear());
 }
 
+// B -> K and back for a pair of 3-vectors; nothing to do in the base frame (the default).
+Vector6 TaskSpaceLayer::toK(const Vector6& v_B) const {
+  if (opt_.task_frame == TaskFrame::kBase) return v_B;
+  Vector6 v_K;
+  v_K << R_BK_.transpose() * v_B.head<3>(), R_BK_.transpose() * v_B.tail<3>();
+  return v_K;
+}
+
+Vector6 TaskSpaceLayer::fromK(const Vector6& v_K) const {
+  if (opt_.task_frame == TaskFrame::kBase) return v_K;
+  Vector6 v_B;
+  v_B << R_BK_ * v_K.head<3>(), R_BK_ * v_K.tail<3>();
+  return v_B;
+}
+
 Vector6 TaskSpaceLayer::toTask(const Vector6& F_S) const {
   const Matrix3 R_BS = data_->X_BS.linear();
   const Vector3 f_B = R_BS * F_S.head<3>();
   const Vector3 p_SoTo_B = data_->X_BT.translation() - data_->X_BS.translation();
   const Vector3 n_B = R_BS * F_S.tail<3>() - p_SoTo_B.cross(f_B);
-  Vector6 F_K;
-  F_K << R_BK_.transpose() * f_B, R_BK_.transpose() * n_B;
-  return F_K;
+  Vector6 F_B;
+  F_B << f_B, n_B;
+  return toK(F_B);
 }
 
 void TaskSpaceLayer::reset(const ControllerInput& first) {
@@ -128,14 +143,9 @@ bool TaskSpaceLayer::sense(const ControllerInput& in) noexcept {
   qd_ = qdot_.step(in.q_rad);
   if (!model_->compute(in.q_rad, qd_, *data_, RobotModel::kTaskSpace)) return false;
   computeTaskRotation();
-  const auto R6 = [&](const Vector6& v_B) {
-    Vector6 v_K;
-    v_K << R_BK_.transpose() * v_B.head<3>(), R_BK_.transpose() * v_B.tail<3>();
-    return v_K;
-  };
   state_.t_s = in.t_s - t0_;
   state_.period_s = in.period_s;
-  state_.xdot_K = R6(data_->J * qd_);
+  state_.xdot_K = toK(data_->J * qd_);
   // Λ in K: R_KBᵀ blocks (identity for the base frame, the default).
   if (opt_.task_frame == TaskFrame::kBase) {
     state_.Lambda_K = data_->Lambda;
@@ -147,15 +157,14 @@ bool TaskSpaceLayer::sense(const ControllerInput& in) noexcept {
   Vector6 err_B;
   err_B.head<3>() = X_BT_ref_.translation() - data_->X_BT.translation();
   err_B.tail<3>() = orientationError(X_BT_ref_.linear(), data_->X_BT.linear());
-  state_.error_K = R6(err_B);
+  state_.error_K = toK(err_B);
   state_.F_ext_K = toTask(in.F_ext_S);
   return true;
 }
 
 bool TaskSpaceLayer::torques(const ControllerInput& in, const Vector6& F_K, const Vector6& d_hat_K,
                              Vector7& tau) noexcept {
-  Vector6 F_B;
-  F_B << R_BK_ * F_K.head<3>(), R_BK_ * F_K.tail<3>();
+  Vector6 F_B = fromK(F_K);
   if (opt_.compensate_jdot_qdot) F_B -= data_->Lambda * data_->Jdot_qdot;
   // Dynamically consistent null space, applied to τ₀ without forming the 7×7
   // projector: Nᵀτ₀ = τ₀ − Jᵀ Λ (M⁻¹Jᵀ)ᵀ τ₀.

@@ -119,6 +119,8 @@ class TaskSpaceLayer {
 
  private:
   void computeTaskRotation();
+  Vector6 toK(const Vector6& v_B) const;  // both 3-vectors rotated B -> K
+  Vector6 fromK(const Vector6& v_K) const;
 
   std::shared_ptr<const RobotModel> model_;
   std::unique_ptr<RobotModelData> data_;
