@@ -356,5 +356,39 @@ TEST(TaskLaws, BadValuesAreRejectedNamingTheField) {
   }
 }
 
+// The task frame K: in the tool frame the layer sees the base frame's state
+// rotated by R_BT, and a wrench given in K yields the same torques as the base
+// frame's given in B.
+TEST(TaskSpaceLayerFrames, ToolFrameIsTheBaseFrameRotated) {
+  TaskSpaceOptions base_opt, tool_opt;
+  tool_opt.task_frame = TaskFrame::kTool;
+  TaskSpaceLayer base(model(), base_opt, 1e-3), tool(model(), tool_opt, 1e-3);
+  base.reset(inputAt(0));
+  tool.reset(inputAt(0));
+  auto data = model()->createData();
+  const Vector6 F_B = (Vector6() << 3.0, -2.0, 12.0, 0.4, -0.3, 0.2).finished();
+  for (int k = 1; k < 50; ++k) {
+    const ControllerInput in = inputAt(k);
+    ASSERT_TRUE(base.sense(in));
+    ASSERT_TRUE(tool.sense(in));
+    model()->compute(in.q_rad, Vector7::Zero(), *data, RobotModel::kPoses);
+    const Matrix3 R_BT = data->X_BT.linear();
+    const auto toTool = [&](const Vector6& v) {
+      Vector6 out;
+      out << R_BT.transpose() * v.head<3>(), R_BT.transpose() * v.tail<3>();
+      return out;
+    };
+    const TaskState &b = base.state(), &t = tool.state();
+    EXPECT_LT((t.F_ext_K - toTool(b.F_ext_K)).norm(), 1e-12 * (1 + b.F_ext_K.norm())) << k;
+    EXPECT_LT((t.xdot_K - toTool(b.xdot_K)).norm(), 1e-12 * (1 + b.xdot_K.norm())) << k;
+    EXPECT_LT((t.error_K - toTool(b.error_K)).norm(), 1e-12) << k;
+    Vector7 tau_b, tau_t;
+    ASSERT_TRUE(base.torques(in, F_B, Vector6::Zero(), tau_b));
+    ASSERT_TRUE(tool.torques(in, toTool(F_B), Vector6::Zero(), tau_t));
+    EXPECT_LT((tau_t - tau_b).norm(), 1e-10 * tau_b.norm()) << k;
+    EXPECT_GT((t.F_ext_K - b.F_ext_K).norm(), 0.0);  // the frames do differ
+  }
+}
+
 }  // namespace
 }  // namespace fitbench::controllers
