@@ -51,8 +51,7 @@ def summarize(before, after):
     print(f"outcome changed in {len(moved)} of {len(both)} episodes")
     for i in moved:
         print(f"  {before[i].get('outcome')} -> {after[i].get('outcome')}: {i}")
-    columns = sorted({k for i in both for k, v in before[i].items()
-                      if isinstance(v, float) and not isinstance(v, bool)})
+    columns = sorted({k for i in both for k, v in before[i].items() if isinstance(v, float)})
     for k in columns:
         rel = []
         for i in both:
