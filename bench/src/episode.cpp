@@ -174,6 +174,7 @@ ResolvedEpisode resolveEpisode(const EpisodeOptions& in) {
   set += "]";
   JsonObject rules;
   rules.add("estop_force_N", o.rules.estop_force_N).add("estop_torque_Nm", o.rules.estop_torque_Nm)
+      .add("estop_filter_hz", o.rules.estop_filter_hz)
       .add("inserted_tolerance_m", o.rules.inserted_tolerance_m)
       .add("inserted_max_lateral_m", o.rules.inserted_max_lateral_m).add("stuck_window_s", o.rules.stuck_window_s)
       .add("stuck_progress_m", o.rules.stuck_progress_m);
@@ -246,6 +247,7 @@ EpisodeOptions optionsFromConfig(const std::string& json, std::string* scene_sha
     const YAML::Node rules = j["rules"];
     o.rules.estop_force_N = rules["estop_force_N"].as<double>();
     o.rules.estop_torque_Nm = rules["estop_torque_Nm"].as<double>();
+    o.rules.estop_filter_hz = rules["estop_filter_hz"].as<double>(0.0);
     o.rules.inserted_tolerance_m = rules["inserted_tolerance_m"].as<double>();
     o.rules.inserted_max_lateral_m = rules["inserted_max_lateral_m"].as<double>();
     o.rules.stuck_window_s = rules["stuck_window_s"].as<double>();

@@ -23,7 +23,9 @@ const char* outcomeName(Outcome o) {
 OutcomeClassifier::OutcomeClassifier(const OutcomeRules& rules, double target_depth_m, double period_s,
                                      double target_turns)
     : rules_(rules), target_depth_m_(target_depth_m), target_turns_(target_turns),
-      window_(static_cast<std::size_t>(std::llround(rules.stuck_window_s / period_s))) {}
+      window_(static_cast<std::size_t>(std::llround(rules.stuck_window_s / period_s))) {
+  if (rules.estop_filter_hz > 0) filter_a_ = 1.0 - std::exp(-2.0 * M_PI * rules.estop_filter_hz * period_s);
+}
 
 Outcome OutcomeClassifier::step(const CycleSample& s) {
   if (outcome_ != Outcome::kRunning) return outcome_;
@@ -50,8 +52,16 @@ Outcome OutcomeClassifier::step(const CycleSample& s) {
     reason_ = why;
     return outcome_ = Outcome::kSimFault;
   }
-  if (f > rules_.estop_force_N || t > rules_.estop_torque_Nm) {
-    std::snprintf(why, sizeof why, "t=%.3f s: |F| = %.1f N, |T| = %.2f N m", s.t_s, f, t);
+  // The e-stop's reading: raw, or through the sensor's (assumed) filter.
+  filtered_ = filter_primed_ ? Eigen::Matrix<double, 6, 1>(filtered_ + filter_a_ * (s.F_ext - filtered_)) : s.F_ext;
+  filter_primed_ = true;
+  const double fe = filtered_.head<3>().norm(), te = filtered_.tail<3>().norm();
+  if (fe > rules_.estop_force_N || te > rules_.estop_torque_Nm) {
+    if (rules_.estop_filter_hz > 0)
+      std::snprintf(why, sizeof why, "t=%.3f s: |F| = %.1f N, |T| = %.2f N m through a %.0f Hz filter", s.t_s, fe, te,
+                    rules_.estop_filter_hz);
+    else
+      std::snprintf(why, sizeof why, "t=%.3f s: |F| = %.1f N, |T| = %.2f N m", s.t_s, f, t);
     reason_ = why;
     return outcome_ = Outcome::kEstop;
   }

@@ -24,6 +24,7 @@ const std::vector<Range>& episodeRanges() {
       {"perturbation.sensor_noise_Nm", 0, 10, false, "N m", "σ of the F/T noise per torque axis"},
       {"rules.estop_force_N", 0, 10000, true, "N", "e-stop: |F| beyond this (the paper: 90)"},
       {"rules.estop_torque_Nm", 0, 1000, true, "N m", "e-stop: |T| beyond this (the paper: 5)"},
+      {"rules.estop_filter_hz", 0, 100000, false, "Hz", "e-stop reads through this low-pass (0: raw)"},
       {"rules.inserted_tolerance_m", 0, 0.01, false, "m", "inserted within this of the target depth"},
       {"rules.stuck_window_s", 0, 60, true, "s", "stuck: depth range over this window ..."},
       {"rules.stuck_progress_m", 0, 0.01, false, "m", "... below this"},

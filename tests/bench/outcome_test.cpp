@@ -71,6 +71,30 @@ TEST(Outcome, PaperEstopThresholds) {
   EXPECT_NE(n.reason().find("103.9"), std::string::npos) << n.reason();
 }
 
+// Through the sensor's filter (estop_filter_hz) the e-stop reads a first-order
+// low-pass of the wrench: a 1 ms spike of 150 N from 20 N, which the raw reading
+// trips on, reads 20 + 130 (1 − e^(−2π f_c · 1 ms)): 80.6 N at 100 Hz and 55 N at
+// 50 Hz, neither an e-stop; a sustained 100 N trips once its filtered value passes
+// 90 N, in the 7th cycle at 50 Hz (ln(80/10) / (2π 50 Hz) = 6.6 ms).
+TEST(Outcome, TheEstopCanReadThroughTheSensorsFilter) {
+  auto run = [](double cutoff_hz, double spike_N, int spike_cycles) {
+    OutcomeRules r;
+    r.estop_filter_hz = cutoff_hz;
+    OutcomeClassifier c(r, kTarget, kT);
+    for (long k = 0; k < 100; ++k) {
+      const bool spike = k >= 10 && k < 10 + spike_cycles;
+      if (c.step(sample(k, 0.0, spike ? spike_N : 20.0)) == Outcome::kEstop) return k;
+    }
+    return -1L;
+  };
+  EXPECT_EQ(run(0, 150, 1), 10);   // raw: the spike itself
+  EXPECT_EQ(run(100, 150, 1), -1);  // 80.6 N
+  EXPECT_EQ(run(50, 150, 1), -1);   // 55 N
+  const long k = run(50, 100, 100);  // sustained: trips after the filter's rise
+  EXPECT_GE(k, 10 + 6);
+  EXPECT_LE(k, 10 + 7);
+}
+
 TEST(Outcome, NanOrBlowUpIsSimFaultAndTakesPrecedence) {
   OutcomeClassifier a({}, kTarget, kT);
   CycleSample s = sample(0, kTarget, 500.0);  // would be estop and inserted, but ...

@@ -19,6 +19,11 @@ const char* outcomeName(Outcome o);
 struct OutcomeRules {
   double estop_force_N = 90.0;        // paper: |F| > 90 N ends the episode
   double estop_torque_Nm = 5.0;       // paper: |T| > 5 N m
+  // What the e-stop reads: 0, the compensated sensor reading as it is (raw); > 0,
+  // that reading through a first-order low-pass at this cut-off, as an F/T
+  // sensor's internal filter would give it (the AFT200-D80's is not published:
+  // any value is assumed). The metrics stay on the raw reading.
+  double estop_filter_hz = 0.0;
   double inserted_tolerance_m = 0.1e-3;  // inserted: depth >= target − this ...
   double inserted_max_lateral_m = 1e-3;  // ... with the tip this close to the hole's axis
   double stuck_window_s = 1.0;        // stuck: depth range over this window ...
@@ -58,6 +63,9 @@ class OutcomeClassifier {
   double target_depth_m_;
   double target_turns_;
   std::size_t window_;
+  double filter_a_ = 1.0;  // the e-stop filter's gain per cycle (1: raw)
+  bool filter_primed_ = false;
+  Eigen::Matrix<double, 6, 1> filtered_ = Eigen::Matrix<double, 6, 1>::Zero();
   std::deque<double> depths_;
   Outcome outcome_ = Outcome::kRunning;
   std::string reason_;
