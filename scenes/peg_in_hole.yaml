@@ -98,3 +98,14 @@ compliance:
     stiffness_scale: 1.0
     damping_ratio: 0.1             # assumed
     center_m: 0.01                 # the pads' centre below the top of the peg, assumed
+# How the part is held (docs/robot.md, "Tool mount"): grasp (the finger pads of
+# compliance.grasp) or bolted (a steel adapter; its stiffness from its geometry
+# replaces the pads').
+tool:
+  mount: grasp
+  # adapter:                       # with mount: bolted
+  #   diameter_m: 0.03             # assumed: a solid cylinder ...
+  #   length_m: 0.10               # ... from the sensor to the part's top (the TCP)
+  #   youngs_modulus_Pa: 2.1e11    # structural steel, EN 1993-1-1 3.2.6
+  #   poisson_ratio: 0.3
+  #   damping_ratio: 0.02          # assumed

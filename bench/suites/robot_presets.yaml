@@ -1,9 +1,11 @@
-# The paper's four laws at experiment 1 on each robot preset (the Franka-sourced
-# robot, and the drivetrain of the paper's robot as its lab identified it:
-# docs/robot.md), under the default and the mixed reading of F_ext, with the
-# e-stop reading the raw wrench or the wrench through an F/T sensor's internal
-# filter (100 Hz: assumed, the AFT200-D80's is not published). 8 perturbed
-# replicas each (docs/statistics.md).
+# The paper's experiments on each robot preset and tool mount (docs/robot.md):
+# the Franka-sourced robot and the drivetrain of the paper's robot as its lab
+# identified it (exsler); the peg in finger pads (grasp, assumed elastomer) or
+# bolted through a steel adapter (its stiffness from its geometry). Under the
+# default and the mixed reading of F_ext, with the e-stop on the raw wrench or
+# through an F/T sensor's filter (100 Hz: assumed, the AFT200-D80's is not
+# published). Perturbed replicas (docs/statistics.md). docs/experiments.md,
+# "Robot presets and tool mounts", reports it.
 name: robot_presets
 defaults:
   scene: peg_in_hole
@@ -12,10 +14,51 @@ defaults:
   perturbation: {seed: 0}
   replicas: 8
 sweeps:
-  - {group: raw, controller: [pd_l, pd_h, cwdob, dwdob], set: {compliance: [sourced, exsler]}}
-  - {group: raw, controller: [pd_l, pd_h, cwdob, dwdob], set: {compliance: [sourced, exsler]},
+  # Experiment 1: the four laws from table I's start.
+  - {group: exp1, controller: [pd_l, pd_h, cwdob, dwdob],
+     set: {compliance: [sourced, exsler], tool.mount: [grasp, bolted]}}
+  - {group: exp1, controller: [pd_l, pd_h, cwdob, dwdob],
+     set: {compliance: [sourced, exsler], tool.mount: [grasp, bolted]},
      params: {pd_sign: -1}, label: pd-1_obs+1}
-  - {group: filtered, controller: [pd_l, pd_h, cwdob, dwdob], set: {compliance: [sourced, exsler]},
+  - {group: exp1_estop_filtered, controller: [pd_l, pd_h, cwdob, dwdob],
+     set: {compliance: [sourced, exsler], tool.mount: [grasp, bolted]},
      rules: {estop_filter_hz: 100}, label: estop_100hz}
-  - {group: filtered, controller: [pd_l, pd_h, cwdob, dwdob], set: {compliance: [sourced, exsler]},
+  - {group: exp1_estop_filtered, controller: [pd_l, pd_h, cwdob, dwdob],
+     set: {compliance: [sourced, exsler], tool.mount: [grasp, bolted]},
      params: {pd_sign: -1}, rules: {estop_filter_hz: 100}, label: pd-1_obs+1_estop_100hz}
+  # Which reading the PD baselines imply, on a loose fit as well (H11/c11: a
+  # fraction of a millimetre of clearance), where a zero-wrench law should drop in.
+  - {group: loose, controller: [pd_l, pd_h, cwdob, dwdob], fit: H11/c11, replicas: 4,
+     set: {compliance: [sourced, exsler], tool.mount: [grasp, bolted]}}
+  - {group: loose, controller: [pd_l, pd_h, cwdob, dwdob], fit: H11/c11, replicas: 4,
+     set: {compliance: [sourced, exsler], tool.mount: [grasp, bolted]},
+     params: {pd_sign: -1}, label: pd-1_obs+1}
+  # Experiment 2: DW-DOB from the 15 misalignments of the default suite, 2
+  # replicas each.
+  - group: exp2
+    controller: dwdob
+    replicas: 2
+    set: {compliance: [sourced, exsler], tool.mount: [grasp, bolted]}
+    misalign_rad: &exp2_starts
+      - [0.0100, 0.0000]
+      - [0.0031, 0.0095]
+      - [-0.0081, 0.0059]
+      - [-0.0081, -0.0059]
+      - [0.0031, -0.0095]
+      - [0.0162, 0.0118]
+      - [-0.0062, 0.0190]
+      - [-0.0200, 0.0000]
+      - [-0.0062, -0.0190]
+      - [0.0162, -0.0118]
+      - [0.0300, 0.0000]
+      - [0.0093, 0.0285]
+      - [-0.0243, 0.0176]
+      - [-0.0243, -0.0176]
+      - [0.0093, -0.0285]
+  - group: exp2
+    controller: dwdob
+    replicas: 2
+    set: {compliance: [sourced, exsler], tool.mount: [grasp, bolted]}
+    params: {pd_sign: -1}
+    label: pd-1_obs+1
+    misalign_rad: *exp2_starts

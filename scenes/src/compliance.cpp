@@ -112,6 +112,22 @@ JointFriction exslerFriction() {
   return f;
 }
 
+Vector6 BoltedAdapter::stiffness() const {
+  const double d = diameter_m, L = length_m, E = youngs_modulus_Pa, nu = poisson_ratio;
+  const double A = M_PI * d * d / 4, I = M_PI * d * d * d * d / 64, J = 2 * I, G = E / (2 * (1 + nu));
+  const double kappa = 6 * (1 + nu) / (7 + 6 * nu);
+  const double lateral = 1.0 / (L * L * L / (12 * E * I) + L / (kappa * G * A));
+  Vector6 k;
+  k << lateral, lateral, E * A / L, E * I / L, E * I / L, G * J / L;
+  return k;
+}
+
+void ComplianceConfig::boltPart(const BoltedAdapter& a) {
+  grasp.stiffness = a.stiffness();
+  grasp.damping_ratio = a.damping_ratio;
+  grasp.center_m = -a.length_m / 2;  // above the part's top, where the compliance is diagonal
+}
+
 ComplianceConfig ComplianceConfig::rigid() {
   ComplianceConfig c = sourced();
   c.joint.enabled = c.drive.enabled = c.sensor.enabled = c.grasp.enabled = false;

@@ -137,6 +137,32 @@ void readCompliance(const YamlReader& r, const YAML::Node& root, ComplianceConfi
   if (std::abs(c.grasp.center_m) > 0.5) r.fail(child(g, "center_m"), "compliance.grasp.center_m", "must be within ±0.5 m");
 }
 
+// The `tool:` section: how the part is held (compliance.h, ToolMount).
+void readToolMount(const YamlReader& r, const YAML::Node& root, ComplianceConfig& c) {
+  const YAML::Node t = child(root, "tool");
+  r.known(t, "tool", {"mount", "adapter"});
+  const std::string mount = r.text(t, "tool", "mount", "grasp");
+  const YAML::Node a = child(t, "adapter");
+  r.known(a, "tool.adapter", {"diameter_m", "length_m", "youngs_modulus_Pa", "poisson_ratio", "damping_ratio"});
+  BoltedAdapter b;
+  b.diameter_m = r.number(a, "tool.adapter", "diameter_m", b.diameter_m);
+  b.length_m = r.number(a, "tool.adapter", "length_m", b.length_m);
+  b.youngs_modulus_Pa = r.number(a, "tool.adapter", "youngs_modulus_Pa", b.youngs_modulus_Pa);
+  b.poisson_ratio = r.number(a, "tool.adapter", "poisson_ratio", b.poisson_ratio);
+  b.damping_ratio = r.number(a, "tool.adapter", "damping_ratio", b.damping_ratio);
+  if (mount == "grasp") {
+    if (a.IsDefined()) r.fail(a, "tool.adapter", "only with tool.mount: bolted");
+  } else if (mount == "bolted") {
+    if (!c.grasp.enabled)
+      r.fail(child(t, "mount"), "tool.mount",
+             "bolted replaces the grasp element, which is off here (compliance.grasp.enabled: false): the part is "
+             "already rigid on the tool");
+    c.boltPart(b);
+  } else {
+    r.fail(child(t, "mount"), "tool.mount", "expected grasp or bolted, got '" + mount + "'");
+  }
+}
+
 // A copy without source positions (parsed from a string, nodes say line 0), so
 // that errors about it name the override.
 YAML::Node unmarked(const YAML::Node& n) {
@@ -262,7 +288,7 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
     presetForm(root);
   }
   r.known(root, "", {"robot", "fixture", "parts", "contact", "start", "physics", "sensor", "encoders", "spindle", "drive",
-                     "compliance"});
+                     "compliance", "tool"});
   PegInHoleConfig c;
   const auto dir = std::filesystem::path(path).parent_path();
 
@@ -425,6 +451,7 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
   // configurations stay rigid: the physics tests of parts and contact use them).
   c.sim.arm.compliance = ComplianceConfig::sourced();
   readCompliance(r, root, c.sim.arm.compliance, c.sim.arm.friction);
+  readToolMount(r, root, c.sim.arm.compliance);
   if (c.sim.arm.compliance.drive.enabled && c.sim.loop.actuation_delay)
     r.fail(child(physics, "actuation_delay"), "physics.actuation_delay",
            "with compliance.drive on, its delay is compliance.drive.delay_cycles");

@@ -86,6 +86,11 @@ const std::vector<Range>& sceneRanges() {
       {"compliance.grasp.stiffness_scale", 0, 100, true, "", ""},
       {"compliance.grasp.damping_ratio", 0, 10, false, "", ""},
       {"compliance.grasp.center_m", -0.5, 0.5, false, "m", "below the top of the part"},
+      {"tool.adapter.diameter_m", 0, 0.2, true, "m", "tool.mount: bolted; a solid steel cylinder"},
+      {"tool.adapter.length_m", 0, 0.5, true, "m", "from the tool to the part's top"},
+      {"tool.adapter.youngs_modulus_Pa", 0, 1e12, true, "Pa", "steel: 2.1e11 (EN 1993-1-1)"},
+      {"tool.adapter.poisson_ratio", 0, 0.5, false, "", "below 0.5"},
+      {"tool.adapter.damping_ratio", 0, 10, false, "", ""},
   };
   return ranges;
 }

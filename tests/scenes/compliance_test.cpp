@@ -77,9 +77,7 @@ TEST(CompliantSensor, StaticPayloadReadsItsWeightAndDeflectsByForceOverStiffness
         << "axis " << i;
 }
 
-TEST(CompliantGrasp, ForceAtTheTipTiltsThePegByTheGraspsCompliance) {
-  ComplianceConfig cc = ComplianceConfig::rigid();
-  cc.grasp.enabled = true;
+void expectTipForceTiltsThePegByTheMountsCompliance(const ComplianceConfig& cc) {
   PegInHoleScene scene(freeSpaceScene(cc));
   Arm& arm = scene.sim().arm();
   const SpatialSpringElement* grasp = arm.graspSpring();
@@ -99,7 +97,7 @@ TEST(CompliantGrasp, ForceAtTheTipTiltsThePegByTheGraspsCompliance) {
   run(scene, *c, 0.2);
   const Isometry3 X_WG = grasp->X_WA();
   const Vector3 lever = scene.X_WP().translation() - X_WG.translation();
-  EXPECT_NEAR(lever.norm(), scene.parts().peg_geometry.length_m - 0.01, 1e-4);  // G is 10 mm below the top
+  EXPECT_NEAR(lever.norm(), scene.parts().peg_geometry.length_m - cc.grasp.center_m, 1e-4);  // G below the top
   // Statics at G: the force and its moment, over the grasp's stiffnesses.
   const Vector3 m_G = X_WG.linear().transpose() * lever.cross(f_W);
   const Vector3 f_G = X_WG.linear().transpose() * f_W;
@@ -113,6 +111,43 @@ TEST(CompliantGrasp, ForceAtTheTipTiltsThePegByTheGraspsCompliance) {
   const double tilt = std::acos(std::clamp(X_WG.linear().col(2).dot(grasp->X_WB().linear().col(2)), -1.0, 1.0));
   const double tilt0 = d0.tail<3>().norm();
   EXPECT_NEAR(tilt - tilt0, lever.norm() * 2.0 / k(3), 0.02 * lever.norm() * 2.0 / k(3));
+}
+
+TEST(CompliantGrasp, ForceAtTheTipTiltsThePegByTheGraspsCompliance) {
+  ComplianceConfig cc = ComplianceConfig::rigid();
+  cc.grasp.enabled = true;
+  expectTipForceTiltsThePegByTheMountsCompliance(cc);
+}
+
+// The bolted adapter is 200–3000 times stiffer than the pads: the same statics
+// hold at its mid-length, its 50 kHz modes damped by the update.
+TEST(BoltedMount, ForceAtTheTipTiltsThePegByTheAdaptersCompliance) {
+  ComplianceConfig cc = ComplianceConfig::rigid();
+  cc.grasp.enabled = true;
+  cc.boltPart(BoltedAdapter{});
+  EXPECT_DOUBLE_EQ(cc.grasp.center_m, -0.05);
+  expectTipForceTiltsThePegByTheMountsCompliance(cc);
+}
+
+// The adapter's stiffness against hand arithmetic: a slender steel rod (d 10 mm,
+// L 200 mm) is an Euler–Bernoulli beam to 0.6 % (shear adds L/(κGA)); a stubby
+// one (d 30 mm, L 15 mm) is mostly shear.
+TEST(BoltedMount, StiffnessFollowsFromTheAdaptersGeometry) {
+  BoltedAdapter rod;
+  rod.diameter_m = 0.01, rod.length_m = 0.2;
+  const Vector6 k = rod.stiffness();
+  EXPECT_NEAR(k(2), 8.246681e7, 1e2);             // E A / L = 210e9 · 7.853982e-5 / 0.2
+  EXPECT_NEAR(k(3), 515.4175, 1e-3);              // E I / L, I = 4.908739e-10 m⁴
+  EXPECT_NEAR(k(5), 396.4750, 1e-3);              // G J / L, G = 80.769 GPa
+  EXPECT_NEAR(k(0), 154625.3, 0.01 * 154625.3);   // 12 E I / L³
+  EXPECT_LT(k(0), 154625.3);                      // shear only softens
+  EXPECT_EQ(k(0), k(1));
+  EXPECT_EQ(k(3), k(4));
+  BoltedAdapter stub;
+  stub.diameter_m = 0.03, stub.length_m = 0.015;
+  const Vector6 s = stub.stiffness();
+  const double bending = 12 * 210e9 * (M_PI * std::pow(0.03, 4) / 64) / std::pow(0.015, 3);
+  EXPECT_LT(s(0), 0.2 * bending);  // the shear term dominates
 }
 
 // The grasp rings far above the step's Nyquist frequency (ωh ≈ 2 on the 98.5 g

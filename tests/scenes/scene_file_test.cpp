@@ -291,6 +291,36 @@ TEST(SceneFile, OverridesSetAnyKeyAndBadOnesNameThemselves) {
   EXPECT_THROW(parseSceneOverride("compliance..joint=1"), SceneError);
 }
 
+// tool.mount: bolted replaces the pads by the adapter; bad mounts name the key.
+TEST(SceneFile, ToolMountBoltedTakesTheAdaptersStiffness) {
+  const std::string path = scenePath("peg_in_hole");
+  auto load = [&](const std::vector<std::string>& sets) {
+    std::vector<SceneOverride> o;
+    for (const auto& t : sets) o.push_back(parseSceneOverride(t));
+    return loadPegInHoleScene(path, o);
+  };
+  const GraspCompliance pads = load({}).sim.arm.compliance.grasp;
+  EXPECT_EQ(pads.stiffness(0), 4e5);
+  const GraspCompliance bolted = load({"tool.mount=bolted"}).sim.arm.compliance.grasp;
+  EXPECT_TRUE(bolted.stiffness.isApprox(BoltedAdapter{}.stiffness()));
+  EXPECT_GT(bolted.stiffness(0), 100 * pads.stiffness(0));
+  EXPECT_EQ(bolted.center_m, -0.05);
+  EXPECT_EQ(bolted.damping_ratio, 0.02);
+  const GraspCompliance thick = load({"tool.mount=bolted", "tool.adapter.diameter_m=0.06"}).sim.arm.compliance.grasp;
+  EXPECT_NEAR(thick.stiffness(2) / bolted.stiffness(2), 4.0, 1e-12);  // E A / L
+  auto error = [&](const std::vector<std::string>& sets) {
+    try {
+      load(sets);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error({"tool.mount=screwed"}).find("expected grasp or bolted, got 'screwed'"), std::string::npos);
+  EXPECT_NE(error({"compliance=rigid", "tool.mount=bolted"}).find("compliance.grasp.enabled"), std::string::npos);
+  EXPECT_NE(error({"tool.adapter.length_m=0.05"}).find("only with tool.mount: bolted"), std::string::npos);
+}
+
 // The shipped screw scenes: a spindle, the drive task, and the fine flank sampling.
 TEST(SceneFile, ScrewScenesDriveWithASpindle) {
   for (const char* name : {"screw_m4", "screw_m6", "screw_m8"}) {

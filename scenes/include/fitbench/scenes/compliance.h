@@ -114,6 +114,23 @@ struct GraspCompliance : SpatialCompliance {
   double center_m = 0.01;  // the fingers' centre below the TCP along the tool z (assumed)
 };
 
+// How the part is held (scene key tool.mount): in finger pads (the grasp
+// element's assumed elastomer values), or bolted to the tool through a solid
+// steel adapter whose stiffness follows from its geometry. As a clamped–free
+// cylinder its compliance is diagonal at mid-length, where the element sits:
+//   axial  E A / L,   lateral  1 / (L³ / (12 E I) + L / (κ G A)) (Timoshenko,
+//   κ = 6 (1 + ν) / (7 + 6 ν) for a circle),  bending  E I / L,  torsion  G J / L
+// with A = π d² / 4, I = π d⁴ / 64, J = 2 I, G = E / (2 (1 + ν)).
+enum class ToolMount { kGrasp, kBolted };
+struct BoltedAdapter {
+  double diameter_m = 0.03;  // assumed: a solid cylinder spanning the tool ...
+  double length_m = 0.10;    // ... from the sensor to the part's top (the TCP, 0.10 m)
+  double youngs_modulus_Pa = 210e9;  // structural steel, EN 1993-1-1 §3.2.6
+  double poisson_ratio = 0.3;        // ditto
+  double damping_ratio = 0.02;       // assumed, as the sensor's metal flexure
+  Vector6 stiffness() const;         // [N/m ×3, N m/rad ×3], the element's axes (z along the tool)
+};
+
 struct ComplianceConfig {
   JointCompliance joint;
   DriveConfig drive;
@@ -133,6 +150,9 @@ struct ComplianceConfig {
   // friction is exslerFriction() (motor side), its link damping the lab's
   // fitted B_l.
   static ComplianceConfig exsler();
+  // The grasp element replaced by a bolted adapter (its stiffness, damping and
+  // centre at mid-length; the grasp's stiffness_scale kept).
+  void boltPart(const BoltedAdapter& adapter);
   bool isRigid() const { return !joint.enabled && !drive.enabled && !sensor.enabled && !grasp.enabled; }
   // Throws std::invalid_argument naming the field.
   void validate() const;
