@@ -271,9 +271,10 @@ TEST(Latency, ASpinningUpdateIsOverBudgetNotPreempted) {
   const EpisodeResult r = timed("test_spinner");
   EXPECT_EQ(r.over_budget, 20);
   EXPECT_GE(r.latency_p50_us, 1200.0 - 1.0);
-  // Wall ≈ CPU: a cycle the shared machine happened to preempt is counted apart,
-  // and a 1.2 ms spin is rarely preempted at all.
-  EXPECT_LE(r.preempted, 5);
+  // Over budget on its own CPU time whether or not the machine also preempted it
+  // (on a loaded 2-core machine a 1.2 ms spin often is: how often is the
+  // scheduler's, so it is not asserted); the wall clock never reads less.
+  EXPECT_GE(r.latency_wall_p50_us, r.latency_p50_us - 1.0);
 }
 
 }  // namespace

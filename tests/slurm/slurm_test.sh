@@ -25,7 +25,8 @@ fail() {
   exit 1
 }
 
-eval "$("$src/tests/slurm/cluster.sh" start "$cluster")"
+exports=$("$src/tests/slurm/cluster.sh" start "$cluster") || fail "the single-node cluster did not start (its logs follow)"
+eval "$exports"
 # Four short episodes of two controllers.
 cat > "$work/four.yaml" <<YAML
 name: four
