@@ -62,3 +62,11 @@ sweeps:
     params: {pd_sign: -1}
     label: pd-1_obs+1
     misalign_rad: *exp2_starts
+  # The exsler drivetrain with a damper across each gear spring over the damping
+  # ratios its lab fitted (0.03–0.7; the preset itself has none, as the lab's
+  # two-mass model), experiment 1, 4 replicas.
+  - {group: exsler_damping, controller: [pd_l, pd_h, cwdob, dwdob], replicas: 4,
+     set: {compliance: exsler, compliance.joint.damping_ratio: [0.05, 0.3, 0.7]}}
+  - {group: exsler_damping, controller: [pd_l, pd_h, cwdob, dwdob], replicas: 4,
+     set: {compliance: exsler, compliance.joint.damping_ratio: [0.05, 0.3, 0.7]},
+     params: {pd_sign: -1}, label: pd-1_obs+1}

@@ -394,6 +394,10 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
   h.slide_m = r.number(start, "start", "slide_m", h.slide_m);
   c.yaw_rad = r.number(start, "start", "yaw_rad", 0.0);
   c.approach_m = r.number(start, "start", "approach_m", c.approach_m);
+  if (c.approach_m <= -c.parts.hole_depth_m)
+    r.fail(child(start, "approach_m").IsDefined() ? child(start, "approach_m") : start, "start.approach_m",
+           "must be above the hole's floor: below the entry by less than parts.hole_depth_m = " +
+               std::to_string(c.parts.hole_depth_m) + " m");
   c.offset_m = r.vec(start, "start", "offset_m", Eigen::Vector2d::Zero());
   c.misalign_rad = r.vec(start, "start", "misalign_rad", Eigen::Vector2d(0.02, 0.02));
 

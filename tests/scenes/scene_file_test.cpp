@@ -106,6 +106,8 @@ TEST(SceneFile, BadFieldsAreRejectedNamingFileLineAndKey) {
   expectError(robot + "start:\n  misalign_rad: [0.02]\n", "start.misalign_rad", "4");
   expectError(robot + "sensor:\n  noise_sigma: [0, 0, 0, 0, 0, .nan]\n", "sensor.noise_sigma[5]", "4");
   expectError(robot + "parts:\n  colour: red\n", "parts.colour", "4");
+  // A cross-field check: the start's depth against the hole's (was exit 1, no line).
+  expectError(robot + "parts:\n  hole_depth_m: 0.02\nstart:\n  approach_m: -0.02\n", "start.approach_m", "6");
   expectError(robot + "parts:\n  thread: M7\n", "parts.thread", "4");
   expectError(robot + "physics: {fast_contact_rows: maybe}\n", "physics.fast_contact_rows", "3");
   expectError(robot + "physics: {substeps: 0}\n", "physics.substeps", "3");
