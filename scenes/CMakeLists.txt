@@ -4,6 +4,8 @@ add_library(fitbench_scenes
   src/multibody_contact_solver.cpp
   src/multibody_rows.cpp
   src/arm.cpp
+  src/arm_plan.cpp
+  src/arm_elements.cpp
   src/compliance.cpp
   src/force_elements.cpp
   src/soft_constraint.cpp

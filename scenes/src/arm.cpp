@@ -2,79 +2,20 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#include <Eigen/Eigenvalues>
-#include <functional>
 #include <stdexcept>
-#include <urdf_parser/urdf_parser.h>
 
+#include "arm_plan.h"
 #include "bullet_convert.h"
 #include "fitbench/scenes/force_elements.h"
 
 namespace fitbench::scenes {
 
+using detail::ArmPlan;
+using detail::MassProps;
+using detail::principalFrame;
+using detail::principalInertia;
+
 namespace {
-
-Isometry3 toIso(const urdf::Pose& p) {
-  Isometry3 X = Isometry3::Identity();
-  double qx, qy, qz, qw;
-  p.rotation.getQuaternion(qx, qy, qz, qw);
-  X.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
-  X.translation() = Vector3(p.position.x, p.position.y, p.position.z);
-  return X;
-}
-
-struct MassProps {
-  double m = 0.0;
-  Vector3 c_L = Vector3::Zero();   // centre of mass in the link frame
-  Matrix3 I_L = Matrix3::Zero();   // about the centre of mass, link-frame axes
-};
-
-MassProps massOf(const urdf::Link& link) {
-  MassProps mp;
-  if (!link.inertial) return mp;
-  const auto& in = *link.inertial;
-  const Isometry3 X = toIso(in.origin);
-  Matrix3 I;
-  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  mp.m = in.mass;
-  mp.c_L = X.translation();
-  mp.I_L = X.linear() * I * X.linear().transpose();
-  return mp;
-}
-
-// Inertia of a point-mass-offset body about a new centre: parallel-axis theorem.
-Matrix3 shiftedInertia(const MassProps& p, const Vector3& centre) {
-  const Vector3 d = p.c_L - centre;
-  Matrix3 I = p.I_L;
-  I.noalias() += p.m * (d.dot(d) * Matrix3::Identity() - d * d.transpose());
-  return I;
-}
-
-// Two rigidly joined bodies as one.
-MassProps combine(const MassProps& a, const MassProps& b) {
-  MassProps r;
-  r.m = a.m + b.m;
-  if (r.m <= 0.0) return r;
-  r.c_L = (a.m * a.c_L + b.m * b.c_L) / r.m;
-  r.I_L = shiftedInertia(a, r.c_L) + shiftedInertia(b, r.c_L);
-  return r;
-}
-
-// The COM frame on principal axes (right-handed) of a body's mass properties.
-Isometry3 principalFrame(const MassProps& mp) {
-  Eigen::SelfAdjointEigenSolver<Matrix3> eig(mp.I_L);
-  Matrix3 V = eig.eigenvectors();
-  if (V.determinant() < 0) V.col(2) *= -1.0;
-  Isometry3 X_L_Cm = Isometry3::Identity();
-  X_L_Cm.linear() = V;
-  X_L_Cm.translation() = mp.c_L;
-  return X_L_Cm;
-}
-
-Vector3 principalInertia(const MassProps& mp, const Isometry3& X_L_Cm) {
-  const Matrix3 V = X_L_Cm.linear();
-  return (V.transpose() * mp.I_L * V).diagonal();
-}
 
 Isometry3 deflected(const Vector6& d) {
   Isometry3 X = Isometry3::Identity();
@@ -82,13 +23,6 @@ Isometry3 deflected(const Vector6& d) {
   if (a > 0) X.linear() = Eigen::AngleAxisd(a, d.tail<3>() / a).toRotationMatrix();
   X.translation() = d.head<3>();
   return X;
-}
-
-// Inertia about a point p in frame E's axes, of bodies given in world.
-Matrix3 inertiaAbout(double m, const Vector3& c_W, const Matrix3& I_W, const Isometry3& X_WE) {
-  const Vector3 r = c_W - X_WE.translation();
-  const Matrix3 I = I_W + m * (r.dot(r) * Matrix3::Identity() - r * r.transpose());
-  return X_WE.linear().transpose() * I * X_WE.linear();
 }
 
 }  // namespace
@@ -118,126 +52,31 @@ void Arm::addColliders(btMultiBody* mb) {
 }
 
 Arm::Arm(PhysicsWorld& world, const ArmConfig& config) : world_(world), config_(config) {
-  const std::string& path = config.urdf_path;
-  const ComplianceConfig& comp = config.compliance;
-  comp.validate();
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
-  if (!model) throw std::runtime_error(path + ": cannot read or parse URDF");
-  auto root = model->getRoot();
-  if (!root) throw std::runtime_error(path + ": URDF has no root link");
-
-  // Bodies of two trees: 0 the arm, 1 the sensor's tool side when the sensor is
-  // compliant (its first body is the floating base). The part is a third body of
-  // its own with a compliant grasp (built below from the payload).
-  const bool split_sensor = comp.sensor.enabled;
-  const bool own_part = comp.grasp.enabled;
-  if (own_part && !(config.payload.mass_kg > 0.0))
+  config.compliance.validate();
+  if (config.compliance.grasp.enabled && !(config.payload.mass_kg > 0.0))
     throw std::invalid_argument("compliance.grasp: needs a grasped part (a payload with mass > 0)");
-  struct Entry {
-    std::string name, joint_name;
-    int tree = 0;
-    bool fixed = false;
-    Vector3 axis_L = Vector3::UnitZ();  // revolute axis in the link frame
-    int parent = -1;                    // index of the parent body in its tree (-1: base)
-    Isometry3 X_pCm_J;                  // joint frame in the parent's COM frame
-    MassProps mp;
-  };
-  struct Build {
-    int tree = 0, index = -1;  // index in the tree (-1: the fixed base of the arm)
-    Isometry3 X_CmL;
-  };
-  std::array<std::vector<Entry>, 2> trees;
-  std::map<std::string, Build> build;
-  std::function<void(Entry)> addBody;
-  int flange_index = -1;
-  build[root->name] = {0, -1, Isometry3::Identity()};  // base: COM frame = link frame
-  const bool payload_on_sensor = config.payload.mass_kg > 0.0 && !config.spindle.enabled && !own_part;
-  const bool payload_on_rotor = config.payload.mass_kg > 0.0 && config.spindle.enabled && !own_part;
+  const ArmPlan plan = detail::planArm(config);  // the URDF, parsed once
+  buildMultibodies(plan);
+  addRobotElements(plan);
+  setState(config.q0_rad, Vector7::Zero());
+}
 
-  std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& parent) {
-    const Build parent_info = build.at(parent->name);
-    for (const auto& child : parent->child_links) {
-      const auto& joint = child->parent_joint;
-      const Isometry3 X_pL_J = toIso(joint->parent_to_joint_origin_transform);
-      MassProps mp = massOf(*child);
-      if (child->name == config.sensor_link && payload_on_sensor) {
-        MassProps pl{config.payload.mass_kg, config.payload.p_SoPcm_S, config.payload.I_Pcm_S};
-        mp = combine(mp, pl);
-      }
-      const Isometry3 X_pCm_J = parent_info.X_CmL * X_pL_J;
-      if (joint->type == urdf::Joint::FIXED && mp.m <= 0.0) {
-        if (!child->child_links.empty())
-          throw std::runtime_error(path + ": massless link '" + child->name + "' has children; give it a mass");
-        build[child->name] = {parent_info.tree, parent_info.index, X_pCm_J};  // a frame on the parent body
-        continue;
-      }
-      if (joint->type != urdf::Joint::FIXED && joint->type != urdf::Joint::REVOLUTE &&
-          joint->type != urdf::Joint::CONTINUOUS)
-        throw std::runtime_error(path + ": joint '" + joint->name + "' has an unsupported type");
-      if (mp.m <= 0.0) throw std::runtime_error(path + ": link '" + child->name + "' needs a positive mass");
-      Entry e{child->name, joint->name, parent_info.tree, joint->type == urdf::Joint::FIXED,
-              Vector3(joint->axis.x, joint->axis.y, joint->axis.z).normalized(), parent_info.index, X_pCm_J, mp};
-      if (child->name == config.sensor_link && split_sensor) {
-        if (joint->type != urdf::Joint::FIXED)
-          throw std::runtime_error(path + ": the sensor link '" + child->name + "' must be fixed to its parent");
-        if (parent_info.index < 0) throw std::runtime_error(path + ": the sensor link must not be on the base");
-        X_flangeCm_S_ = X_pCm_J;  // S on the flange-side body at zero deflection
-        flange_index = parent_info.index;
-        e.tree = 1;
-        e.parent = -1;
-      }
-      addBody(std::move(e));
-      visit(child);
-    }
-  };
-  // Principal axes of the inertia become the body's COM frame.
-  addBody = [&](Entry e) {
-    const Isometry3 X_L_Cm = principalFrame(e.mp);
-    auto& tree = trees[e.tree];
-    // Tree 1's first body is its base (index -1), the rest are links 0, 1, ...
-    const int index = e.tree == 1 ? static_cast<int>(tree.size()) - 1 : static_cast<int>(tree.size());
-    build[e.name] = {e.tree, index, X_L_Cm.inverse()};
-    tree.push_back(std::move(e));
-  };
-  visit(root);
-  if (!build.count(config.sensor_link) || !build.count(config.tool_link))
-    throw std::runtime_error(path + ": sensor link '" + config.sensor_link + "' or tool link '" + config.tool_link +
-                             "' not found");
-  const Build sensor_build = build.at(config.sensor_link);
-  if (sensor_build.tree == 0 && sensor_build.index < 0)
-    throw std::runtime_error(path + ": the sensor link must not be the base");
-  if (config.spindle.enabled) {
-    // The spindle rotor: a cylinder below the axis frame A (bit and chuck), with
-    // the payload, on a revolute joint about A's z.
-    const SpindleConfig& sp = config.spindle;
-    if (!(sp.rotor_mass_kg > 0.0) || !(sp.rotor_radius_m > 0.0) || !(sp.rotor_length_m > 0.0))
-      throw std::invalid_argument("spindle: rotor_mass_kg, rotor_radius_m and rotor_length_m must be > 0");
-    if (build.count(kSpindleLink))
-      throw std::runtime_error(path + ": a link is named '" + kSpindleLink + "', the spindle's name");
-    const double m = sp.rotor_mass_kg, r = sp.rotor_radius_m, l = sp.rotor_length_m;
-    if (!(sp.reflected_inertia_kg_m2 >= 0.0))
-      throw std::invalid_argument("spindle: reflected_inertia_kg_m2 must be >= 0");
-    MassProps rotor{m, Vector3(0, 0, -l / 2),
-                    Vector3(m * (3 * r * r + l * l) / 12, m * (3 * r * r + l * l) / 12,
-                            m * r * r / 2 + sp.reflected_inertia_kg_m2)
-                        .asDiagonal()};
-    if (payload_on_rotor) {  // payload given in S: into A
-      const Isometry3 X_AS = sp.X_SA.inverse();
-      rotor = combine(rotor, {config.payload.mass_kg, X_AS * config.payload.p_SoPcm_S,
-                              X_AS.linear() * config.payload.I_Pcm_S * X_AS.linear().transpose()});
-    }
-    addBody({kSpindleLink, "spindle_joint", sensor_build.tree, false, Vector3::UnitZ(), sensor_build.index,
-             sensor_build.X_CmL * sp.X_SA, rotor});
-  }
-  if (build.count(kPartLink)) throw std::runtime_error(path + ": a link is named '" + kPartLink + "', the part's name");
+BodyRef Arm::partHolder() const { return config_.spindle.enabled ? rotor_body_ : sensor_body_; }
 
-  // The multibodies.
-  auto setupLinks = [&](btMultiBody* mb, const std::vector<Entry>& entries, int first, int tree_id) {
+void Arm::buildMultibodies(const ArmPlan& plan) {
+  const std::string& path = config_.urdf_path;
+  const ArmConfig& config = config_;
+  const ComplianceConfig& comp = config.compliance;
+  const bool split_sensor = comp.sensor.enabled, own_part = comp.grasp.enabled;
+  const auto& trees = plan.trees;
+  const auto& build = plan.build;
+  X_flangeCm_S_ = plan.X_flangeCm_S;
+  auto setupLinks = [&](btMultiBody* mb, const std::vector<ArmPlan::Entry>& entries, int first, int tree_id) {
     int j = 0;
     for (std::size_t n = first; n < entries.size(); ++n) {
-      const Entry& e = entries[n];
+      const ArmPlan::Entry& e = entries[n];
       const int i = static_cast<int>(n) - first;
-      const Build& info = build.at(e.name);
+      const ArmPlan::Build& info = build.at(e.name);
       const Isometry3 X_L_Cm = info.X_CmL.inverse();
       const Matrix3 V = X_L_Cm.linear();
       const Vector3 inertia_diag = (V.transpose() * e.mp.I_L * V).diagonal();
@@ -257,8 +96,7 @@ Arm::Arm(PhysicsWorld& world, const ArmConfig& config) : world_(world), config_(
         if (tree_id != 0) throw std::runtime_error(path + ": a joint beyond the sensor: '" + e.joint_name + "'");
         if (j >= kNumJoints) throw std::runtime_error(path + ": more than 7 actuated joints");
         joint_links_[j] = i;
-        auto uj = model->getJoint(e.joint_name);
-        if (uj->limits) tau_max_(j) = uj->limits->effort;
+        if (e.has_limits) tau_max_(j) = e.effort;
         ++j;
       }
     }
@@ -271,18 +109,16 @@ Arm::Arm(PhysicsWorld& world, const ArmConfig& config) : world_(world), config_(
   if (actuated != kNumJoints)
     throw std::runtime_error(path + ": expected 7 actuated joints, found " + std::to_string(actuated));
   if (split_sensor) {
-    const Entry& base = trees[1].front();
+    const ArmPlan::Entry& base = trees[1].front();
     const Isometry3 X_L_Cm = build.at(base.name).X_CmL.inverse();
     tool_mb_ = newMultiBody(static_cast<int>(trees[1].size()) - 1, base.mp.m, principalInertia(base.mp, X_L_Cm),
                             /*fixed=*/false);
     setupLinks(tool_mb_, trees[1], 1, 1);
   }
-  MassProps part_mp;
-  Isometry3 X_S_partCm = Isometry3::Identity();
   if (own_part) {
-    part_mp = {config.payload.mass_kg, config.payload.p_SoPcm_S, config.payload.I_Pcm_S};
-    X_S_partCm = principalFrame(part_mp);  // in S
-    part_mb_ = newMultiBody(0, part_mp.m, principalInertia(part_mp, X_S_partCm), /*fixed=*/false);
+    const MassProps part_mp{config.payload.mass_kg, config.payload.p_SoPcm_S, config.payload.I_Pcm_S};
+    X_S_partCm_ = principalFrame(part_mp);  // in S
+    part_mb_ = newMultiBody(0, part_mp.m, principalInertia(part_mp, X_S_partCm_), /*fixed=*/false);
   }
   if (comp.joint.enabled) {
     // Seven rotors on a fixed base, each turning about its own axis through its
@@ -315,102 +151,20 @@ Arm::Arm(PhysicsWorld& world, const ArmConfig& config) : world_(world), config_(
   auto treeBody = [&](int tree, int index) { return BodyRef{tree == 0 ? mb_ : tool_mb_, index}; };
   for (const auto& [name, b] : build) links_[name] = {treeBody(b.tree, b.index), b.X_CmL};
   sensor_body_ = links_.at(config.sensor_link).body;
-  if (split_sensor) flange_body_ = {mb_, flange_index};
+  if (split_sensor) flange_body_ = {mb_, plan.flange_index};
   if (config.spindle.enabled) rotor_body_ = links_.at(kSpindleLink).body;
   if (own_part) {
     part_body_ = {part_mb_, -1};
-    links_[kPartLink] = {part_body_, X_S_partCm.inverse() * config.X_SP};
+    links_[kPartLink] = {part_body_, X_S_partCm_.inverse() * config.X_SP};
     part_link_ = kPartLink;
   } else {
-    part_body_ = config.spindle.enabled ? rotor_body_ : sensor_body_;
+    part_body_ = partHolder();
     part_link_ = config.spindle.enabled ? std::string(kSpindleLink) : config.sensor_link;
   }
   tool_bodies_ = {sensor_body_};
   if (config.spindle.enabled) tool_bodies_.push_back(rotor_body_);
   if (own_part) tool_bodies_.push_back(part_body_);
 
-  // The force elements, in the order they run (force_element.h). Rigid, the
-  // Bullet constraints are created in the order of the earlier releases (friction
-  // and limit of each joint in turn, then the spindle), which fixes the solver's
-  // row order.
-  const bool motor_side_friction = comp.joint.enabled && comp.joint.friction_side == JointSide::kMotor;
-  std::array<int, kNumJoints> rotor_links{};
-  for (int k = 0; k < kNumJoints; ++k) rotor_links[k] = k;
-  auto drive = std::make_unique<DriveElement>(motors_ ? motors_ : mb_, motors_ ? rotor_links : joint_links_, tau_max_,
-                                              config.clamp_torque, comp.drive);
-  drive_ = drive.get();
-  elements_.push_back(std::move(drive));
-  auto friction = std::make_unique<JointFrictionElement>(world_, motor_side_friction ? motors_ : mb_,
-                                                         motor_side_friction ? rotor_links : joint_links_,
-                                                         config.friction);
-  auto limits = std::make_unique<JointLimitElement>(world_, mb_);
-  for (int k = 0; k < kNumJoints; ++k) {
-    friction->attach(k);
-    if (config.joint_limits) {
-      auto uj = model->getJoint(trees[0][joint_links_[k]].joint_name);
-      if (uj->limits && uj->type == urdf::Joint::REVOLUTE)
-        limits->attach(joint_links_[k], uj->limits->lower, uj->limits->upper);
-    }
-  }
-  elements_.push_back(std::move(friction));
-  elements_.push_back(std::move(limits));
-  // Link-side damping to ground of flexible joints (the identified B_l of a
-  // two-mass plant): a viscous term on the links, after the motor-side friction.
-  if (comp.joint.enabled && comp.joint.link_damping_Nms_rad.cwiseAbs().maxCoeff() > 0) {
-    JointFriction damping;
-    damping.coulomb_Nm = damping.breakaway_Nm = Vector7::Zero();
-    damping.viscous_Nms_rad = comp.joint.link_damping_Nms_rad;
-    elements_.push_back(std::make_unique<JointFrictionElement>(world_, mb_, joint_links_, damping));
-  }
-  if (comp.joint.enabled) {
-    auto springs = std::make_unique<JointSpringElement>(world_, mb_, joint_links_, motors_, comp.joint);
-    joint_springs_ = springs.get();
-    elements_.push_back(std::move(springs));
-  }
-  // What a spatial spring's far side carries, about the element's frame.
-  auto carried = [&](const std::vector<BodyRef>& bodies, const Isometry3& X_WE) {
-    SpatialSpringElement::Carried c;
-    for (BodyRef b : bodies) {
-      const BodyState s = bodyState(b);
-      const double m = bodyMass(b);
-      c.mass_kg += m;
-      c.I_E += inertiaAbout(m, s.X_WCm.translation(), bodyInertiaW(b, s.X_WCm.linear()), X_WE);
-    }
-    return c;
-  };
-  // Bodies are placed at the URDF's zero configuration for the set-up below.
-  setState(Vector7::Zero(), Vector7::Zero());
-  if (split_sensor) {
-    auto sensor = std::make_unique<SpatialSpringElement>(
-        "sensor_spring", world_, *this, flange_body_, X_flangeCm_S_, sensor_body_, links_.at(config.sensor_link).X_CmL,
-        comp.sensor, carried(tool_bodies_, bodyState(flange_body_).X_WCm * X_flangeCm_S_));
-    sensor_spring_ = sensor.get();
-    elements_.push_back(std::move(sensor));
-  }
-  if (config.spindle.enabled) {
-    auto spindle = std::make_unique<SpindleElement>(world_, rotor_body_);
-    spindle_ = spindle.get();
-    elements_.push_back(std::move(spindle));
-  }
-  if (own_part) {
-    // The fingers' centre G: below the TCP along the tool's z, on the body that
-    // holds the part (the spindle rotor or the sensor link's body).
-    const BodyRef holder = config.spindle.enabled ? rotor_body_ : sensor_body_;
-    const Isometry3 X_SG = graspFrame_S();
-    const Isometry3 X_holderCm_S = config.spindle.enabled
-                                       ? Isometry3(links_.at(kSpindleLink).X_CmL * config.spindle.X_SA.inverse())
-                                       : links_.at(config.sensor_link).X_CmL;
-    const Isometry3 X_partCm_S = X_S_partCm.inverse();
-    auto grasp = std::make_unique<SpatialSpringElement>(
-        "grasp_spring", world_, *this, holder, X_holderCm_S * X_SG, part_body_, X_partCm_S * X_SG, comp.grasp,
-        carried({part_body_}, bodyState(holder).X_WCm * X_holderCm_S * X_SG));
-    grasp_spring_ = grasp.get();
-    elements_.push_back(std::move(grasp));
-  }
-  auto ext = std::make_unique<BodyForceElement>("tool_external_force", *this, sensor_body_);
-  ext_force_ = ext.get();
-  addElement(std::move(ext));
-  setState(config.q0_rad, Vector7::Zero());
 }
 
 Arm::~Arm() {
@@ -518,7 +272,7 @@ void Arm::placeCompliantBodies(const Vector7& qd) {
     rigidVelocity(tool_mb_, flange_body_, bodyState(sensor_body_).X_WCm.translation());
   }
   if (part_mb_) {
-    const BodyRef holder = rotor_body_.mb ? rotor_body_ : sensor_body_;
+    const BodyRef holder = partHolder();
     const Isometry3 X_WS = linkPose(config_.sensor_link);
     const Isometry3 X_SG = graspFrame_S();
     const Isometry3 X_WG = X_WS * X_SG;

@@ -40,6 +40,10 @@ class btCollisionShape;
 
 namespace fitbench::scenes {
 
+namespace detail {
+struct ArmPlan;
+}
+
 
 // A motor spindle at the end of the tool (a screwdriver or nutrunner): a revolute
 // joint about the z axis of the frame A at X_SA in the sensor link frame S, on the
@@ -182,6 +186,11 @@ class Arm {
   btMultiBodyLinkCollider* collider(BodyRef body) const;
 
  private:
+  // Construction in three steps (scenes/src/arm_plan.h, arm.cpp, arm_elements.cpp).
+  void buildMultibodies(const detail::ArmPlan& plan);
+  void addRobotElements(const detail::ArmPlan& plan);
+  // The body that holds the part: the spindle's rotor, or the sensor link's body.
+  BodyRef partHolder() const;
   struct LinkInfo {
     BodyRef body;
     Isometry3 X_CmL;       // URDF link frame in the body's COM frame
@@ -209,6 +218,7 @@ class Arm {
   std::vector<BodyRef> tool_bodies_;
   std::string part_link_;
   Isometry3 X_flangeCm_S_ = Isometry3::Identity();  // S on the flange-side body (compliant sensor)
+  Isometry3 X_S_partCm_ = Isometry3::Identity();    // the part's COM frame in S (compliant grasp)
   DriveElement* drive_ = nullptr;
   JointSpringElement* joint_springs_ = nullptr;
   SpatialSpringElement* sensor_spring_ = nullptr;

@@ -8,8 +8,9 @@
 // afterSubstep() reads back what the element reports (deflections, impulses).
 //
 // A new element is a class deriving from ForceElement, added with Arm::addElement
-// (scenes do this for their own, e.g. the latch) or in Arm's constructor (the
-// robot's own chain: docs/compliance.md shows the order and where a new one goes).
+// (scenes do this for their own, e.g. the latch) or in Arm::addRobotElements (the
+// robot's own chain, scenes/src/arm_elements.cpp: docs/compliance.md shows the
+// order and where a new one goes).
 #pragma once
 
 namespace fitbench::scenes {
