@@ -61,6 +61,10 @@ add_test(NAME statistics_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE
 add_test(NAME micro_compare_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/micro_compare_test.py)
 add_test(NAME compare_results_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_results_test.py)
 add_test(NAME docs_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/docs_test.py)
+# `fitbench controllers` as it was before the registries became one (issue #29):
+# a change of the listing is a change of this file.
+add_test(NAME controllers_listing_test COMMAND sh -c "\"$1\" controllers | diff -u \"$2\" -" sh
+         $<TARGET_FILE:fitbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/controllers_listing.txt)
 fitbench_test(screw_scene_test scenes/screw_scene_test.cpp)
 fitbench_test(connector_scene_test scenes/connector_scene_test.cpp)
 fitbench_test(joint_spring_test scenes/joint_spring_test.cpp)

@@ -38,11 +38,20 @@ const Vector6& PassivityControlLaw::step(const TaskState& s) noexcept {
 
 namespace builtin {
 
+namespace {
+// The listing is built while the registry is being built: the built-in laws.
+std::vector<std::string> builtInLawNames() {
+  std::vector<std::string> n;
+  for (const auto& l : taskLawInfos()) n.push_back(l.name);
+  return n;
+}
+}  // namespace
+
 ControllerInfo passivityControlInfo() {
   const std::string name = "tdpc";
   std::vector<ParamInfo> params = {
       {"inner", "impedance",
-       "the wrapped task-space law (any of: " + joinComma(TaskLawRegistry::instance().names()) +
+       "the wrapped task-space law (any of: " + joinComma(builtInLawNames()) +
            "); its parameters are accepted too"},
       {"alpha_max", "inf,inf,inf,inf,inf,inf", "limit of the variable damper [N s/m, N m s/rad] (0: observer only)"}};
   for (auto& p : taskSpaceParamInfos(TaskSpaceOptions{})) params.push_back(std::move(p));
@@ -52,8 +61,13 @@ ControllerInfo passivityControlInfo() {
           params,
           [name](const Params& p, std::shared_ptr<const RobotModel> model, double T) -> std::unique_ptr<Controller> {
             const std::string inner_name = p.string("inner", "impedance");
-            const TaskLawInfo* inner = TaskLawRegistry::instance().find(inner_name);
-            if (!inner) throw ConfigError("controller parameter 'inner': unknown task-space law '" + inner_name + "'");
+            const ControllerRegistry& reg = ControllerRegistry::instance();
+            if (inner_name == name)
+              throw ConfigError("controller parameter 'inner': tdpc cannot wrap tdpc (it wraps a task-space law)");
+            const TaskLawInfo* inner = reg.findLaw(inner_name);
+            if (!inner)
+              throw ConfigError("controller parameter 'inner': unknown task-space law '" + inner_name +
+                                "' (known: " + joinComma(reg.lawNames()) + ")");
             std::set<std::string> known = inner->keys;
             known.insert(taskSpaceParamKeys().begin(), taskSpaceParamKeys().end());
             known.insert({"inner", "alpha_max"});

@@ -10,14 +10,35 @@
 namespace fitbench::controllers {
 
 ControllerRegistry::ControllerRegistry() {
-  std::vector<ControllerInfo> built_in = {builtin::gravityCompensationInfo(), builtin::jointPdHoldInfo()};
-  for (const auto& law : builtin::taskLawInfos()) built_in.push_back(taskSpaceControllerInfo(law));
-  built_in.push_back(builtin::passivityControlInfo());
-  built_in.push_back(builtin::scriptedInfo());
-  for (auto& info : built_in) {
+  auto builtIn = [this](ControllerInfo info) {
     info.code_identity = "fitbench";
     add(std::move(info));
+  };
+  builtIn(builtin::gravityCompensationInfo());
+  builtIn(builtin::jointPdHoldInfo());
+  for (auto& law : builtin::taskLawInfos()) {
+    builtIn(taskSpaceControllerInfo(law));
+    laws_.push_back(std::make_shared<const TaskLawInfo>(std::move(law)));
   }
+  builtIn(builtin::passivityControlInfo());
+  builtIn(builtin::scriptedInfo());
+}
+
+void ControllerRegistry::addLaw(TaskLawInfo law) {
+  add(taskSpaceControllerInfo(law));  // checks the name and the factory
+  laws_.push_back(std::make_shared<const TaskLawInfo>(std::move(law)));
+}
+
+const TaskLawInfo* ControllerRegistry::findLaw(const std::string& name) const {
+  for (const auto& l : laws_)
+    if (l->name == name) return l.get();
+  return nullptr;
+}
+
+std::vector<std::string> ControllerRegistry::lawNames() const {
+  std::vector<std::string> n;
+  for (const auto& l : laws_) n.push_back(l->name);
+  return n;
 }
 
 const std::string& programIdentity() {

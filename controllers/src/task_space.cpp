@@ -220,30 +220,4 @@ ControllerInfo taskSpaceControllerInfo(const TaskLawInfo& law) {
           ""};  // code identity: set by the registry
 }
 
-TaskLawRegistry::TaskLawRegistry() {
-  for (auto& info : builtin::taskLawInfos()) add(std::move(info));
-}
-
-TaskLawRegistry& TaskLawRegistry::instance() {
-  static TaskLawRegistry registry;
-  return registry;
-}
-
-void TaskLawRegistry::add(TaskLawInfo info) {
-  if (find(info.name)) throw ConfigError("task-space law '" + info.name + "' is already registered");
-  if (!info.create) throw ConfigError("task-space law '" + info.name + "' has no factory");
-  infos_.push_back(std::move(info));
-}
-
-const TaskLawInfo* TaskLawRegistry::find(const std::string& name) const {
-  auto it = std::find_if(infos_.begin(), infos_.end(), [&](const TaskLawInfo& i) { return i.name == name; });
-  return it == infos_.end() ? nullptr : &*it;
-}
-
-std::vector<std::string> TaskLawRegistry::names() const {
-  std::vector<std::string> n;
-  for (const auto& i : infos_) n.push_back(i.name);
-  return n;
-}
-
 }  // namespace fitbench::controllers

@@ -32,7 +32,7 @@ void registerControllers() {
     if (!(c.ramp_s > 0)) throw fc::ConfigError("controller parameter 'ramp_s': must be > 0");
     return std::make_unique<RampedFeedLaw>(c);
   };
-  fc::ControllerRegistry::instance().add(fc::taskSpaceControllerInfo(law));
+  fc::ControllerRegistry::instance().addLaw(law);  // a controller, and a law tdpc can wrap
 }
 
 }  // namespace my

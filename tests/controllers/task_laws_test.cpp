@@ -338,6 +338,69 @@ TEST(Tdpc, ObserverOnlyIsItsInnerLawOnTheArm) {
   }
 }
 
+// One registry: a law added from outside fitbench with addLaw is a controller and
+// tdpc wraps it (with the damper off, bit for bit as the law alone); tdpc does not
+// wrap itself; an unknown inner law's error lists the known ones.
+class HoldStill final : public TaskSpaceLaw {  // a user's law: a damper on every axis
+ public:
+  explicit HoldStill(double b) : b_(b) {}
+  void reset(const TaskState&) override { F_.setZero(); }
+  const Vector6& step(const TaskState& s) noexcept override {
+    F_ = -b_ * s.xdot_K;
+    return F_;
+  }
+
+ private:
+  double b_;
+  Vector6 F_ = Vector6::Zero();
+};
+
+TEST(OneRegistry, TdpcWrapsALawAddedFromOutsideAndNotItself) {
+  auto& reg = ControllerRegistry::instance();
+  if (!reg.findLaw("test_hold_still")) {
+    TaskLawInfo law;
+    law.name = "test_hold_still";
+    law.description = "a damper on every task axis (test)";
+    law.params = {{"b", "20", "damping [N s/m, N m s/rad]"}};
+    law.keys = {"b"};
+    law.create = [](const Params& p, double) { return std::make_unique<HoldStill>(p.scalar("b", 20.0)); };
+    reg.addLaw(law);
+  }
+  ASSERT_NE(reg.find("test_hold_still"), nullptr);  // a controller of its own
+  EXPECT_EQ(reg.find("test_hold_still")->code_identity, programIdentity());
+  Params wrapped;
+  wrapped.setString("inner", "test_hold_still");
+  wrapped.set("alpha_max", std::vector<double>(6, 0.0));
+  wrapped.set("b", 35.0);
+  Params plain;
+  plain.set("b", 35.0);
+  auto a = reg.create("tdpc", wrapped, model(), 1e-3);
+  auto b = reg.create("test_hold_still", plain, model(), 1e-3);
+  a->reset(inputAt(0));
+  b->reset(inputAt(0));
+  Vector7 ta, tb;
+  for (int k = 1; k < 200; ++k) {
+    a->update(inputAt(k), ta);
+    b->update(inputAt(k), tb);
+    ASSERT_EQ(ta, tb) << "cycle " << k;
+  }
+  auto message = [&](const std::string& inner) {
+    Params p;
+    p.setString("inner", inner);
+    try {
+      reg.create("tdpc", p, model(), 1e-3);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("tdpc").find("tdpc cannot wrap tdpc"), std::string::npos) << message("tdpc");
+  const std::string unknown = message("no_such_law");
+  EXPECT_NE(unknown.find("unknown task-space law 'no_such_law'"), std::string::npos) << unknown;
+  for (const char* known : {"dwdob", "impedance", "test_hold_still"})
+    EXPECT_NE(unknown.find(known), std::string::npos) << unknown;
+}
+
 TEST(TaskLaws, BadValuesAreRejectedNamingTheField) {
   const std::vector<std::tuple<std::string, std::string, std::vector<double>>> cases = {
       {"impedance", "stiffness", {1, 2, 3}},        {"impedance", "damping", {1, 1, 1, 1, 1, -1}},

@@ -79,14 +79,21 @@ const std::string& programIdentity();
 // records, so a changed default is a new configuration.
 std::vector<std::pair<std::string, std::string>> resolvedParams(const ControllerInfo& info, const Params& given);
 
-// Controllers by name. The built-in ones are registered on first use; a user adds
-// one with ControllerRegistry::instance().add({...}) before running a suite.
+struct TaskLawInfo;  // task_space.h
+
+// Controllers by name, and the task-space laws among them. The built-in ones are
+// registered on first use. A user adds a whole controller with add({...}), or a
+// law on the task-space layer with addLaw(law), which registers it as a
+// controller and makes it wrappable by the laws that wrap another (tdpc).
 class ControllerRegistry {
  public:
   static ControllerRegistry& instance();
   void add(ControllerInfo info);  // throws if the name is taken
+  void addLaw(TaskLawInfo law);   // the controller taskSpaceControllerInfo(law), and the law
   const ControllerInfo* find(const std::string& name) const;
+  const TaskLawInfo* findLaw(const std::string& name) const;  // null unless added by addLaw
   std::vector<std::string> names() const;
+  std::vector<std::string> lawNames() const;
   // Throws ConfigError for an unknown name or a bad configuration.
   std::unique_ptr<Controller> create(const std::string& name, const Params& params,
                                      std::shared_ptr<const RobotModel> model, double period_s) const;
@@ -94,6 +101,7 @@ class ControllerRegistry {
  private:
   ControllerRegistry();
   std::vector<ControllerInfo> infos_;
+  std::vector<std::shared_ptr<const TaskLawInfo>> laws_;
 };
 
 }  // namespace fitbench::controllers

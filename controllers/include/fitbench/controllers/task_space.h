@@ -167,20 +167,6 @@ struct TaskLawInfo {
 // parameters and the layer's; unknown keys are rejected naming them.
 ControllerInfo taskSpaceControllerInfo(const TaskLawInfo& law);
 
-// Task-space laws by name, for controllers that wrap another law (tdpc). The
-// built-in laws are registered on first use.
-class TaskLawRegistry {
- public:
-  static TaskLawRegistry& instance();
-  void add(TaskLawInfo info);  // throws ConfigError if the name is taken
-  const TaskLawInfo* find(const std::string& name) const;
-  std::vector<std::string> names() const;
-
- private:
-  TaskLawRegistry();
-  std::vector<TaskLawInfo> infos_;
-};
-
 // Small kinematic helpers of the layer, shared with the scripted driver.
 Matrix3 skew(const Vector3& r);
 // Rotation vector of R_ref R_actualᵀ (the orientation error, in the frame of both).
