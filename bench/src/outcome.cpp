@@ -53,9 +53,12 @@ Outcome OutcomeClassifier::step(const CycleSample& s) {
     return outcome_ = Outcome::kSimFault;
   }
   // The e-stop's reading: raw, or through the sensor's (assumed) filter.
-  filtered_ = filter_primed_ ? Eigen::Matrix<double, 6, 1>(filtered_ + filter_a_ * (s.F_ext - filtered_)) : s.F_ext;
-  filter_primed_ = true;
-  const double fe = filtered_.head<3>().norm(), te = filtered_.tail<3>().norm();
+  double fe = f, te = t;
+  if (rules_.estop_filter_hz > 0) {
+    filtered_ = filter_primed_ ? Eigen::Matrix<double, 6, 1>(filtered_ + filter_a_ * (s.F_ext - filtered_)) : s.F_ext;
+    filter_primed_ = true;
+    fe = filtered_.head<3>().norm(), te = filtered_.tail<3>().norm();
+  }
   if (fe > rules_.estop_force_N || te > rules_.estop_torque_Nm) {
     if (rules_.estop_filter_hz > 0)
       std::snprintf(why, sizeof why, "t=%.3f s: |F| = %.1f N, |T| = %.2f N m through a %.0f Hz filter", s.t_s, fe, te,

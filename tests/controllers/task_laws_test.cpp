@@ -305,6 +305,18 @@ TEST(Tdpc, FeedIsOutsideTheObservedNetwork) {
 std::shared_ptr<const RobotModel> model() { return testing::pandaModel(); }
 ControllerInput inputAt(int k) { return testing::variedInput(k); }
 
+// Two controllers fed the same inputs command the same torques, bit for bit.
+void expectSameTorques(Controller& a, Controller& b, int cycles, const std::string& what) {
+  a.reset(inputAt(0));
+  b.reset(inputAt(0));
+  Vector7 ta, tb;
+  for (int k = 1; k < cycles; ++k) {
+    a.update(inputAt(k), ta);
+    b.update(inputAt(k), tb);
+    ASSERT_EQ(ta, tb) << what << " cycle " << k;
+  }
+}
+
 TEST(Tdpc, ObserverOnlyIsItsInnerLawOnTheArm) {
   for (const char* inner : {"impedance", "pd_l", "hybrid"}) {
     Params wrapped;
@@ -315,14 +327,7 @@ TEST(Tdpc, ObserverOnlyIsItsInnerLawOnTheArm) {
     plain.set("nullspace_stiffness", 5.0);
     auto a = ControllerRegistry::instance().create("tdpc", wrapped, model(), 1e-3);
     auto b = ControllerRegistry::instance().create(inner, plain, model(), 1e-3);
-    a->reset(inputAt(0));
-    b->reset(inputAt(0));
-    Vector7 ta, tb;
-    for (int k = 1; k < 500; ++k) {
-      a->update(inputAt(k), ta);
-      b->update(inputAt(k), tb);
-      ASSERT_EQ(ta, tb) << inner << " cycle " << k;
-    }
+    expectSameTorques(*a, *b, 500, inner);
   }
   Params bad;
   bad.setString("inner", "impedance");
@@ -376,14 +381,7 @@ TEST(OneRegistry, TdpcWrapsALawAddedFromOutsideAndNotItself) {
   plain.set("b", 35.0);
   auto a = reg.create("tdpc", wrapped, model(), 1e-3);
   auto b = reg.create("test_hold_still", plain, model(), 1e-3);
-  a->reset(inputAt(0));
-  b->reset(inputAt(0));
-  Vector7 ta, tb;
-  for (int k = 1; k < 200; ++k) {
-    a->update(inputAt(k), ta);
-    b->update(inputAt(k), tb);
-    ASSERT_EQ(ta, tb) << "cycle " << k;
-  }
+  expectSameTorques(*a, *b, 200, "test_hold_still");
   auto message = [&](const std::string& inner) {
     Params p;
     p.setString("inner", inner);

@@ -258,15 +258,26 @@ TEST(SceneFile, ShippedScenesAreTheCompliantRobot) {
   EXPECT_TRUE(PegInHoleConfig{}.sim.arm.compliance.isRigid());
 }
 
+// The shipped peg scene under --set overrides, and the error such a load raises
+// ("" if it loads).
+PegInHoleConfig loadPegWith(const std::vector<std::string>& sets) {
+  std::vector<SceneOverride> o;
+  for (const auto& t : sets) o.push_back(parseSceneOverride(t));
+  return loadPegInHoleScene(scenePath("peg_in_hole"), o);
+}
+std::string pegErrorWith(const std::vector<std::string>& sets) {
+  try {
+    loadPegWith(sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // --set reaches any scene key; the value is read as YAML and validated as in the
 // file, and a bad key or value names itself.
 TEST(SceneFile, OverridesSetAnyKeyAndBadOnesNameThemselves) {
-  const std::string path = scenePath("peg_in_hole");
-  auto load = [&](const std::vector<std::string>& sets) {
-    std::vector<SceneOverride> o;
-    for (const auto& t : sets) o.push_back(parseSceneOverride(t));
-    return loadPegInHoleScene(path, o);
-  };
+  const auto load = loadPegWith;
   const PegInHoleConfig a = load({"compliance.joint.stiffness_scale=0.5", "contact.friction=0.3",
                                   "compliance.sensor.stiffness_scale=3", "start.misalign_rad=[0.01, 0]"});
   EXPECT_EQ(a.sim.arm.compliance.joint.stiffness_scale, 0.5);
@@ -277,14 +288,7 @@ TEST(SceneFile, OverridesSetAnyKeyAndBadOnesNameThemselves) {
   const ComplianceConfig j = load({"compliance=rigid", "compliance.joint.enabled=true"}).sim.arm.compliance;
   EXPECT_TRUE(j.joint.enabled);
   EXPECT_FALSE(j.sensor.enabled || j.grasp.enabled || j.drive.enabled);
-  auto error = [&](const std::string& set) {
-    try {
-      load({set});
-    } catch (const SceneError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto error = [](const std::string& set) { return pegErrorWith({set}); };
   EXPECT_NE(error("compliance.joint.stifness_scale=2").find("compliance.joint.stifness_scale"), std::string::npos);
   EXPECT_NE(error("compliance.sensor.stiffness_scale=-1").find("compliance.sensor.stiffness_scale"), std::string::npos);
   EXPECT_NE(error("compliance=floppy").find("floppy"), std::string::npos);
@@ -295,12 +299,7 @@ TEST(SceneFile, OverridesSetAnyKeyAndBadOnesNameThemselves) {
 
 // tool.mount: bolted replaces the pads by the adapter; bad mounts name the key.
 TEST(SceneFile, ToolMountBoltedTakesTheAdaptersStiffness) {
-  const std::string path = scenePath("peg_in_hole");
-  auto load = [&](const std::vector<std::string>& sets) {
-    std::vector<SceneOverride> o;
-    for (const auto& t : sets) o.push_back(parseSceneOverride(t));
-    return loadPegInHoleScene(path, o);
-  };
+  const auto load = loadPegWith;
   const GraspCompliance pads = load({}).sim.arm.compliance.grasp;
   EXPECT_EQ(pads.stiffness(0), 4e5);
   const GraspCompliance bolted = load({"tool.mount=bolted"}).sim.arm.compliance.grasp;
@@ -310,14 +309,7 @@ TEST(SceneFile, ToolMountBoltedTakesTheAdaptersStiffness) {
   EXPECT_EQ(bolted.damping_ratio, 0.02);
   const GraspCompliance thick = load({"tool.mount=bolted", "tool.adapter.diameter_m=0.06"}).sim.arm.compliance.grasp;
   EXPECT_NEAR(thick.stiffness(2) / bolted.stiffness(2), 4.0, 1e-12);  // E A / L
-  auto error = [&](const std::vector<std::string>& sets) {
-    try {
-      load(sets);
-    } catch (const SceneError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto error = pegErrorWith;
   EXPECT_NE(error({"tool.mount=screwed"}).find("expected grasp or bolted, got 'screwed'"), std::string::npos);
   EXPECT_NE(error({"compliance=rigid", "tool.mount=bolted"}).find("compliance.grasp.enabled"), std::string::npos);
   EXPECT_NE(error({"tool.adapter.length_m=0.05"}).find("only with tool.mount: bolted"), std::string::npos);
