@@ -5,6 +5,7 @@
 
 #include "fitbench/meshes/part.h"
 #include "fitbench/meshes/profile.h"
+#include "fitbench/common/input_error.h"
 
 namespace fitbench::meshes {
 
@@ -66,7 +67,7 @@ struct RingStack {
   // at most `spacing` apart (bands are ruled surfaces between two rings).
   template <class Normal>
   std::vector<SurfacePoint> samples(double around, double along, const Normal& normal) const {
-    if (!(around > 0.0) || !(along > 0.0)) throw std::invalid_argument("surface sample spacing must be > 0");
+    if (!(around > 0.0) || !(along > 0.0)) throw InputError("surface sample spacing must be > 0");
     std::vector<SurfacePoint> out;
     bool concave_now = false;
     auto add = [&](const Vector3& p) { out.push_back({p, normal(p), concave_now}); };
@@ -321,7 +322,7 @@ PairShape parsePairShape(const std::string& t) {
 }
 
 int segmentsFor(double radius_m, double tolerance_m) {
-  if (!(radius_m > 0) || !(tolerance_m > 0)) throw std::invalid_argument("segmentsFor: radius and tolerance must be > 0");
+  if (!(radius_m > 0) || !(tolerance_m > 0)) throw InputError("segmentsFor: radius and tolerance must be > 0");
   const double n = M_PI / std::acos(std::max(-1.0, 1.0 - tolerance_m / radius_m));
   return std::max(8, 8 * static_cast<int>(std::ceil(n / 8.0)));
 }
@@ -334,12 +335,20 @@ std::unique_ptr<Part> makeHoleBlock(PairShape shape, const HoleGeometry& g, int 
   return std::make_unique<HoleBlock>(shape == PairShape::kSquare, g, segments);
 }
 
-PartPair makePartPair(const PartPairSpec& s) {
+namespace {
+
+// The realized sizes and the spec's checks (checkPartPairSpec, makePartPair).
+struct RealizedSizes {
+  Fit fit;
+  double hole_m, peg_m;
+};
+
+RealizedSizes realizeChecked(const PartPairSpec& s) {
   auto positive = [](double v, const char* field) {
     if (!(v > 0.0) || !std::isfinite(v)) {
       std::ostringstream os;
       os << field << " must be > 0, got " << v;
-      throw std::invalid_argument(os.str());
+      throw InputError(os.str());
     }
   };
   positive(s.peg_length_m, "peg_length_m");
@@ -349,24 +358,37 @@ PartPair makePartPair(const PartPairSpec& s) {
   positive(s.block_width_m, "block_width_m");
   positive(s.block_height_m, "block_height_m");
   positive(s.tessellation_tolerance_m, "tessellation_tolerance_m");
-  PartPair pp;
-  pp.spec = s;
-  pp.fit = evaluateFit(s.fit, s.nominal_mm);
+  RealizedSizes r{evaluateFit(s.fit, s.nominal_mm), 0, 0};
   Rng rng(s.seed);
-  const double hole = realizeSize_m(s.nominal_mm, pp.fit.hole_um, true, s.realization, rng) + 1e-6 * s.hole_offset_um;
-  const double peg = realizeSize_m(s.nominal_mm, pp.fit.shaft_um, false, s.realization, rng) + 1e-6 * s.peg_offset_um;
+  const double hole = realizeSize_m(s.nominal_mm, r.fit.hole_um, true, s.realization, rng) + 1e-6 * s.hole_offset_um;
+  const double peg = realizeSize_m(s.nominal_mm, r.fit.shaft_um, false, s.realization, rng) + 1e-6 * s.peg_offset_um;
   auto inZone = [&](double size_m, const Deviations& d) {
     const double dev_um = (size_m - 1e-3 * s.nominal_mm) * 1e6;
     return dev_um >= d.lower_um - 1e-6 && dev_um <= d.upper_um + 1e-6;
   };
-  if (!inZone(hole, pp.fit.hole_um)) throw std::invalid_argument("hole_offset_um moves the hole out of its tolerance zone");
-  if (!inZone(peg, pp.fit.shaft_um)) throw std::invalid_argument("peg_offset_um moves the peg out of its tolerance zone");
-  if (s.hole_depth_m >= s.block_height_m) throw std::invalid_argument("hole_depth_m must be less than block_height_m");
+  if (!inZone(hole, r.fit.hole_um)) throw InputError("hole_offset_um moves the hole out of its tolerance zone");
+  if (!inZone(peg, r.fit.shaft_um)) throw InputError("peg_offset_um moves the peg out of its tolerance zone");
+  if (s.hole_depth_m >= s.block_height_m) throw InputError("hole_depth_m must be less than block_height_m");
   if (s.peg_chamfer_m >= peg / 4 || s.hole_chamfer_m >= hole / 4)
-    throw std::invalid_argument("chamfers must be smaller than a quarter of the part size");
+    throw InputError("peg_chamfer_m and hole_chamfer_m must be smaller than a quarter of the part size");
   const double outline = s.shape == PairShape::kSquare ? hole * std::sqrt(2.0) : hole;
   if (s.block_width_m <= outline + 2 * s.hole_chamfer_m + 2e-3)
-    throw std::invalid_argument("block_width_m must exceed the hole by at least 2 mm");
+    throw InputError("block_width_m must exceed the hole by at least 2 mm");
+  r.hole_m = hole;
+  r.peg_m = peg;
+  return r;
+}
+
+}  // namespace
+
+void checkPartPairSpec(const PartPairSpec& s) { realizeChecked(s); }
+
+PartPair makePartPair(const PartPairSpec& s) {
+  const RealizedSizes sizes = realizeChecked(s);
+  PartPair pp;
+  pp.spec = s;
+  pp.fit = sizes.fit;
+  const double hole = sizes.hole_m, peg = sizes.peg_m;
   pp.peg_geometry = {peg, s.peg_length_m, s.peg_chamfer_m};
   pp.hole_geometry = {hole, s.hole_depth_m, s.hole_chamfer_m, s.block_width_m, s.block_height_m};
   pp.radial_clearance_m = 0.5 * (hole - peg);

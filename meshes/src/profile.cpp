@@ -1,4 +1,5 @@
 #include "fitbench/meshes/profile.h"
+#include "fitbench/common/input_error.h"
 
 #include <limits>
 #include <stdexcept>
@@ -6,10 +7,10 @@
 namespace fitbench::meshes {
 
 Profile::Profile(std::vector<Vector2> vertices, std::vector<bool> real) : v_(std::move(vertices)), real_(std::move(real)) {
-  if (v_.size() < 3 || real_.size() != v_.size()) throw std::invalid_argument("profile: need >= 3 vertices and one flag per edge");
+  if (v_.size() < 3 || real_.size() != v_.size()) throw InputError("profile: need >= 3 vertices and one flag per edge");
   for (std::size_t i = 0; i < v_.size(); ++i) {
     const Vector2 ab = v_[(i + 1) % v_.size()] - v_[i];
-    if (ab.squaredNorm() == 0.0) throw std::invalid_argument("profile: repeated vertex");
+    if (ab.squaredNorm() == 0.0) throw InputError("profile: repeated vertex");
     edges_.push_back({v_[i], v_[(i + 1) % v_.size()], ab, 1.0 / ab.squaredNorm(), real_[i]});
   }
 }

@@ -1,4 +1,5 @@
 #include "fitbench/meshes/thread.h"
+#include "fitbench/common/input_error.h"
 
 #include <array>
 #include <cmath>
@@ -343,9 +344,9 @@ ThreadedPair makeThreadedPair(const std::string& name, double length_m, double h
   tp.thread = metricCoarseThread(name);
   tp.diameters = threadDiameters(tp.thread);
   const auto& D = tp.diameters;
-  if (!(length_m > 0) || !(height_m > 0)) throw std::invalid_argument("thread length and nut height must be > 0");
+  if (!(length_m > 0) || !(height_m > 0)) throw InputError("thread length and nut height must be > 0");
   if (!(outer_radius_m > 0.5e-3 * D.nut_root + 1e-3))
-    throw std::invalid_argument("nut outer radius must exceed the thread's major radius by 1 mm");
+    throw InputError("nut outer radius must exceed the thread's major radius by 1 mm");
   const double P = 1e-3 * tp.thread.P_mm;
   tp.pitch_m = P;
   if (segments <= 0) segments = segmentsFor(0.5e-3 * D.nut_root, 0.5e-6);

@@ -7,6 +7,7 @@
 #include "arm_plan.h"
 #include "bullet_convert.h"
 #include "fitbench/scenes/force_elements.h"
+#include "fitbench/common/input_error.h"
 
 namespace fitbench::scenes {
 
@@ -54,7 +55,7 @@ void Arm::addColliders(btMultiBody* mb) {
 Arm::Arm(PhysicsWorld& world, const ArmConfig& config) : world_(world), config_(config) {
   config.compliance.validate();
   if (config.compliance.grasp.enabled && !(config.payload.mass_kg > 0.0))
-    throw std::invalid_argument("compliance.grasp: needs a grasped part (a payload with mass > 0)");
+    throw InputError("compliance.grasp: needs a grasped part (a payload with mass > 0)");
   const ArmPlan plan = detail::planArm(config);  // the URDF, parsed once
   buildMultibodies(plan);
   addRobotElements(plan);

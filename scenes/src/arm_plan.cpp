@@ -1,4 +1,5 @@
 #include "arm_plan.h"
+#include "fitbench/common/input_error.h"
 
 #include <Eigen/Eigenvalues>
 #include <functional>
@@ -85,7 +86,7 @@ ArmPlan planArm(const ArmConfig& config) {
   const bool split_sensor = comp.sensor.enabled;
   const bool own_part = comp.grasp.enabled;
   if (own_part && !(config.payload.mass_kg > 0.0))
-    throw std::invalid_argument("compliance.grasp: needs a grasped part (a payload with mass > 0)");
+    throw InputError("compliance.grasp: needs a grasped part (a payload with mass > 0)");
   using Entry = ArmPlan::Entry;
   using Build = ArmPlan::Build;
   ArmPlan plan;
@@ -160,12 +161,12 @@ ArmPlan planArm(const ArmConfig& config) {
     // the payload, on a revolute joint about A's z.
     const SpindleConfig& sp = config.spindle;
     if (!(sp.rotor_mass_kg > 0.0) || !(sp.rotor_radius_m > 0.0) || !(sp.rotor_length_m > 0.0))
-      throw std::invalid_argument("spindle: rotor_mass_kg, rotor_radius_m and rotor_length_m must be > 0");
+      throw InputError("spindle: rotor_mass_kg, rotor_radius_m and rotor_length_m must be > 0");
     if (build.count(kSpindleLink))
       throw std::runtime_error(path + ": a link is named '" + kSpindleLink + "', the spindle's name");
     const double m = sp.rotor_mass_kg, r = sp.rotor_radius_m, l = sp.rotor_length_m;
     if (!(sp.reflected_inertia_kg_m2 >= 0.0))
-      throw std::invalid_argument("spindle: reflected_inertia_kg_m2 must be >= 0");
+      throw InputError("spindle: reflected_inertia_kg_m2 must be >= 0");
     MassProps rotor{m, Vector3(0, 0, -l / 2),
                     Vector3(m * (3 * r * r + l * l) / 12, m * (3 * r * r + l * l) / 12,
                             m * r * r / 2 + sp.reflected_inertia_kg_m2)

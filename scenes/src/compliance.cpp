@@ -1,4 +1,5 @@
 #include "fitbench/scenes/compliance.h"
+#include "fitbench/common/input_error.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -137,7 +138,7 @@ ComplianceConfig ComplianceConfig::rigid() {
 namespace {
 
 void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument(what);
+  if (!ok) throw InputError(what);
 }
 
 void checkSpatial(const SpatialCompliance& s, const std::string& name) {

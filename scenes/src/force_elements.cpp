@@ -11,6 +11,7 @@
 
 #include "bullet_convert.h"
 #include "soft_constraint.h"
+#include "fitbench/common/input_error.h"
 
 namespace fitbench::scenes {
 
@@ -296,7 +297,7 @@ SpindleElement::~SpindleElement() {
 
 void SpindleElement::setCommand(double rate, double limit) {
   if (!std::isfinite(rate) || !(limit >= 0.0))
-    throw std::invalid_argument("spindle: rate must be finite and the torque limit >= 0");
+    throw InputError("spindle: rate must be finite and the torque limit >= 0");
   rate_ = rate;
   limit_ = limit;
 }

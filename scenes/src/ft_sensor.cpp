@@ -7,6 +7,7 @@
 #include "bullet_convert.h"
 #include "contact_points.h"
 #include "fitbench/scenes/force_elements.h"
+#include "fitbench/common/input_error.h"
 
 namespace fitbench::scenes {
 
@@ -14,11 +15,11 @@ FtSensor::FtSensor(Arm& arm, const FtSensorConfig& config)
     : arm_(arm), config_(config), rng_(config.seed), X_CmS_(arm.X_CmL(arm.config().sensor_link)),
       bodies_(arm.toolBodies()), v_prev_(bodies_.size(), Vector3::Zero()), w_prev_(bodies_.size(), Vector3::Zero()),
       states_(bodies_.size()) {
-  if (!(config.sample_rate_hz > 0.0)) throw std::invalid_argument("ft_sensor.sample_rate_hz must be > 0");
-  if (config.lowpass_cutoff_hz < 0.0) throw std::invalid_argument("ft_sensor.lowpass_cutoff_hz must be >= 0");
+  if (!(config.sample_rate_hz > 0.0)) throw InputError("ft_sensor.sample_rate_hz must be > 0");
+  if (config.lowpass_cutoff_hz < 0.0) throw InputError("ft_sensor.lowpass_cutoff_hz must be >= 0");
   for (int i = 0; i < 6; ++i)
     if (config.noise_sigma(i) < 0.0 || config.resolution(i) < 0.0)
-      throw std::invalid_argument("ft_sensor.noise_sigma and ft_sensor.resolution must be >= 0");
+      throw InputError("ft_sensor.noise_sigma and ft_sensor.resolution must be >= 0");
   reset();
 }
 

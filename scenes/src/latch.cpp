@@ -1,4 +1,5 @@
 #include "fitbench/scenes/latch.h"
+#include "fitbench/common/input_error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +10,12 @@ namespace fitbench::scenes {
 SpringLatch::SpringLatch(const meshes::LatchSpec& spec, double friction, double hold_stiffness_N_m,
                          double bottom_stiffness_N_m)
     : spec_(spec), mu_(friction), k_hold_(hold_stiffness_N_m), k_bottom_(bottom_stiffness_N_m) {
-  if (!spec.present) throw std::invalid_argument("SpringLatch: the connector has no latch");
+  if (!spec.present) throw InputError("SpringLatch: the connector has no latch");
   if (!(spec.stiffness_N_m > 0) || !(spec.travel_m > 0) || !(spec.z_back_m > spec.z_front_m) ||
       !(spec.ramp_length_m > 0) || spec.ramp_length_m > spec.z_back_m - spec.z_front_m)
-    throw std::invalid_argument("SpringLatch: bad latch geometry or stiffness");
+    throw InputError("SpringLatch: bad latch geometry or stiffness");
   if (!(friction >= 0) || mu_ * spec.ramp_rise_m / spec.ramp_length_m >= 1.0)
-    throw std::invalid_argument("SpringLatch: friction must be >= 0 and below the ramp's self-locking limit");
+    throw InputError("SpringLatch: friction must be >= 0 and below the ramp's self-locking limit");
 }
 
 double SpringLatch::topAt(double z) const {

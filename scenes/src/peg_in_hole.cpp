@@ -10,21 +10,22 @@
 #include "contact_points.h"
 #include "fitbench/scenes/ik.h"
 #include "fitbench/scenes/force_elements.h"
+#include "fitbench/common/input_error.h"
 
 namespace fitbench::scenes {
 
 PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) {
   if (!std::isfinite(config.approach_m) || config.approach_m <= -config.parts.hole_depth_m)
-    throw std::invalid_argument("approach_m must be above the floor of the hole (> -hole_depth_m)");
-  if (!(config.peg_density_kg_m3 > 0.0)) throw std::invalid_argument("peg_density_kg_m3 must be > 0");
-  if (config.penetration_every < 1) throw std::invalid_argument("penetration_every must be >= 1");
+    throw InputError("approach_m must be above the floor of the hole (> -hole_depth_m)");
+  if (!(config.peg_density_kg_m3 > 0.0)) throw InputError("peg_density_kg_m3 must be > 0");
+  if (config.penetration_every < 1) throw InputError("penetration_every must be >= 1");
   pair_ = makeMatingPair(config.parts, config.connector, config.thread, config.latch);
   if (config.drive.enabled) {
     if (!pair_->driven() || !config.sim.arm.spindle.enabled)
-      throw std::invalid_argument("drive needs parts.thread and an enabled spindle");
+      throw InputError("drive needs parts.thread and an enabled spindle");
     if (!(config.drive.turns > 0) || !std::isfinite(config.drive.rate_rad_s) || config.drive.rate_rad_s == 0 ||
         !(config.drive.torque_limit_Nm > 0))
-      throw std::invalid_argument("drive: turns and torque_limit_Nm must be > 0, rate_rad_s non-zero");
+      throw InputError("drive: turns and torque_limit_Nm must be > 0, rate_rad_s non-zero");
   }
   MatingParts built = pair_->build();
   max_insertion_force_N_ = pair_->maxInsertionForce_N();

@@ -358,6 +358,20 @@ PegInHoleConfig loadPegInHoleScene(const std::string& path, const std::vector<Sc
       r.fail(child(parts, "thread"), "parts.thread", e.what());
     }
   }
+  if (c.connector.empty() && c.thread.empty()) {
+    // The pair's own checks, at the line of the field they name.
+    try {
+      meshes::checkPartPairSpec(p);
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      std::string field;
+      for (const char* f : {"peg_length_m", "hole_depth_m", "peg_chamfer_m", "hole_chamfer_m", "block_width_m",
+                            "block_height_m", "hole_offset_um", "peg_offset_um"})
+        if (field.empty() && msg.rfind(f, 0) == 0) field = f;
+      const YAML::Node at = !field.empty() && child(parts, field).IsDefined() ? child(parts, field) : parts;
+      r.fail(at.IsDefined() ? at : root, "parts" + (field.empty() ? std::string() : "." + field), msg);
+    }
+  }
 
   const YAML::Node contact = child(root, "contact");
   r.known(contact, "contact",

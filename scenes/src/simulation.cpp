@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "fitbench/common/clock.h"
+#include "fitbench/common/input_error.h"
 
 namespace fitbench::scenes {
 
@@ -15,11 +16,11 @@ double quantizeAngle(double q, double cpr) {
 }
 
 Simulation::Simulation(const SimulationConfig& config) : config_(config) {
-  if (!(config.loop.period_s > 0.0)) throw std::invalid_argument("loop.period_s must be > 0");
-  if (config.loop.substeps < 1) throw std::invalid_argument("loop.substeps must be >= 1");
-  if (config.encoders.counts_per_rev < 0.0) throw std::invalid_argument("encoders.counts_per_rev must be >= 0");
+  if (!(config.loop.period_s > 0.0)) throw InputError("loop.period_s must be > 0");
+  if (config.loop.substeps < 1) throw InputError("loop.substeps must be >= 1");
+  if (config.encoders.counts_per_rev < 0.0) throw InputError("encoders.counts_per_rev must be >= 0");
   if (config.arm.compliance.drive.enabled && config.loop.actuation_delay)
-    throw std::invalid_argument("physics.actuation_delay: with compliance.drive on, set compliance.drive.delay_cycles");
+    throw InputError("physics.actuation_delay: with compliance.drive on, set compliance.drive.delay_cycles");
   config.arm.compliance.validate();
   sent_.assign(static_cast<std::size_t>(config.loop.delayCycles(config.arm.compliance.drive)) + 1, Vector7::Zero());
   world_ = std::make_unique<PhysicsWorld>(config.solver);
@@ -80,7 +81,7 @@ void Simulation::start(controllers::Controller& controller) {
 }
 
 void Simulation::handOver(controllers::Controller& from, int cycles) {
-  if (cycles < 0) throw std::invalid_argument("handOver: cycles must be >= 0");
+  if (cycles < 0) throw InputError("handOver: cycles must be >= 0");
   blend_from_ = cycles > 0 ? &from : nullptr;
   blend_k_ = 0;
   blend_n_ = cycles;

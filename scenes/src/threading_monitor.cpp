@@ -1,4 +1,5 @@
 #include "fitbench/scenes/threading_monitor.h"
+#include "fitbench/common/input_error.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,10 +9,10 @@ namespace fitbench::scenes {
 
 ThreadingMonitor::ThreadingMonitor(double pitch_m, double twist_sign, ThreadingLimits limits)
     : pitch_(pitch_m), sign_(twist_sign), limits_(limits) {
-  if (!(pitch_m > 0)) throw std::invalid_argument("ThreadingMonitor: pitch must be > 0");
-  if (twist_sign != 1.0 && twist_sign != -1.0) throw std::invalid_argument("ThreadingMonitor: twist_sign must be +1 or -1");
+  if (!(pitch_m > 0)) throw InputError("ThreadingMonitor: pitch must be > 0");
+  if (twist_sign != 1.0 && twist_sign != -1.0) throw InputError("ThreadingMonitor: twist_sign must be +1 or -1");
   if (!(limits.tolerance > 0) || !(limits.max_tilt_rad > 0) || !(limits.max_start_turns > 0) || limits.jam_cycles < 1)
-    throw std::invalid_argument("ThreadingMonitor: limits must be > 0");
+    throw InputError("ThreadingMonitor: limits must be > 0");
   reset(0, 0);
 }
 

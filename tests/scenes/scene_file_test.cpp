@@ -109,6 +109,10 @@ TEST(SceneFile, BadFieldsAreRejectedNamingFileLineAndKey) {
   // A cross-field check: the start's depth against the hole's (was exit 1, no line).
   expectError(robot + "parts:\n  hole_depth_m: 0.02\nstart:\n  approach_m: -0.02\n", "start.approach_m", "6");
   expectError(robot + "parts:\n  thread: M7\n", "parts.thread", "4");
+  // The pair's own checks (were exit 1 from the mesh builder, no file or line).
+  expectError(robot + "parts:\n  hole_depth_m: 0.03\n  block_height_m: 0.025\n", "parts.hole_depth_m", "4");
+  expectError(robot + "parts:\n  nominal_mm: 20\n  block_width_m: 0.021\n", "parts.block_width_m", "5");
+  expectError(robot + "parts:\n  peg_offset_um: 50\n", "parts.peg_offset_um", "4");
   expectError(robot + "physics: {fast_contact_rows: maybe}\n", "physics.fast_contact_rows", "3");
   expectError(robot + "physics: {substeps: 0}\n", "physics.substeps", "3");
   expectError(robot + "parts:\n  thread: M6\ndrive:\n  turns: 3\n", "drive", "6");  // no spindle

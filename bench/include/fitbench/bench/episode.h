@@ -71,7 +71,7 @@ struct EpisodeOptions {
 };
 
 // The options with the scene's values filled in and validated (throws SceneError,
-// ConfigError, FitError or std::invalid_argument naming the field); `json` is the
+// ConfigError, FitError or InputError naming the field); `json` is the
 // full configuration, including a hash of the scene file's text, the
 // controller's resolved parameters (every default written out) and, for a law
 // from outside fitbench, its code identity; `key` the hash of the configuration

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "fitbench/controllers/params.h"
+#include "fitbench/common/input_error.h"
 
 namespace fitbench::controllers {
 
@@ -31,12 +32,12 @@ struct FirstOrderCoefficients {
   double b0 = 1.0, b1 = 0.0, a1 = 0.0;
 };
 
-// cutoff_hz > 0 and below Nyquist; period_s > 0. Throws std::invalid_argument.
+// cutoff_hz > 0 and below Nyquist; period_s > 0. Throws InputError.
 inline void checkCutoff(double cutoff_hz, double period_s, const std::string& field) {
   if (!(period_s > 0.0) || !std::isfinite(period_s))
-    throw std::invalid_argument(field + ": sample period must be > 0 s, got " + std::to_string(period_s));
+    throw InputError(field + ": sample period must be > 0 s, got " + std::to_string(period_s));
   if (!(cutoff_hz > 0.0) || !std::isfinite(cutoff_hz) || cutoff_hz >= 0.5 / period_s)
-    throw std::invalid_argument(field + ": cutoff must be in (0, " + std::to_string(0.5 / period_s) +
+    throw InputError(field + ": cutoff must be in (0, " + std::to_string(0.5 / period_s) +
                                 ") Hz, got " + std::to_string(cutoff_hz));
 }
 

@@ -133,6 +133,8 @@ struct PartPair {
   std::unique_ptr<Part> peg, block;
 };
 
-PartPair makePartPair(const PartPairSpec& spec);  // throws FitError / std::invalid_argument naming the field
+PartPair makePartPair(const PartPairSpec& spec);  // throws FitError / InputError naming the field
+// makePartPair's checks alone, without building the meshes (a scene reader's).
+void checkPartPairSpec(const PartPairSpec& spec);
 
 }  // namespace fitbench::meshes

@@ -95,7 +95,7 @@ class BodyForceElement;
 class Arm {
  public:
   // Builds the multibodies in `world`. Throws std::runtime_error naming the file,
-  // std::invalid_argument naming a bad configuration field.
+  // InputError naming a bad configuration field.
   Arm(PhysicsWorld& world, const ArmConfig& config);
   ~Arm();
   Arm(const Arm&) = delete;

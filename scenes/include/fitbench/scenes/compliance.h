@@ -154,7 +154,7 @@ struct ComplianceConfig {
   // centre at mid-length; the grasp's stiffness_scale kept).
   void boltPart(const BoltedAdapter& adapter);
   bool isRigid() const { return !joint.enabled && !drive.enabled && !sensor.enabled && !grasp.enabled; }
-  // Throws std::invalid_argument naming the field.
+  // Throws InputError naming the field.
   void validate() const;
 };
 
