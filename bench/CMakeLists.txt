@@ -34,7 +34,8 @@ target_link_libraries(fitbench_bench PUBLIC fitbench::scenes fitbench::controlle
 
 add_executable(fitbench src/main.cpp)
 target_link_libraries(fitbench PRIVATE fitbench::bench fitbench_warnings)
-set_target_properties(fitbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# ENABLE_EXPORTS: plugins resolve the controllers' symbols in the executable (controllers/plugin.h).
+set_target_properties(fitbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} ENABLE_EXPORTS ON)
 
 add_executable(fitbench_micro micro/main.cpp micro/model_bench.cpp micro/controller_bench.cpp micro/parts_bench.cpp
                micro/episode_bench.cpp)

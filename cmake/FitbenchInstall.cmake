@@ -7,7 +7,7 @@ include(CMakePackageConfigHelpers)
 set(FITBENCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fitbench)
 set(FITBENCH_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/fitbench)
 
-install(TARGETS fitbench_common fitbench_controllers EXPORT fitbench-controllers
+install(TARGETS fitbench_common fitbench_controllers fitbench_plugin EXPORT fitbench-controllers
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fitbench_meshes fitbench_scenes fitbench_bench EXPORT fitbench-bench
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -33,6 +33,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${FITBENCH_INSTALL_D
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/bench/suites/ DESTINATION ${FITBENCH_INSTALL_DATADIR}/bench/suites
         FILES_MATCHING PATTERN "*.yaml")
 install(FILES ${PROJECT_SOURCE_DIR}/tools/report.py DESTINATION ${FITBENCH_INSTALL_DATADIR}/tools)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/outcome_table.py DESTINATION ${FITBENCH_INSTALL_DATADIR}/tools)
 install(FILES ${PROJECT_SOURCE_DIR}/bench/replay/viewer.js DESTINATION ${FITBENCH_INSTALL_DATADIR}/bench/replay)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 

@@ -60,6 +60,7 @@ add_test(NAME statistics_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE
                                       $<TARGET_FILE:stats_oracle>)
 add_test(NAME micro_compare_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/micro_compare_test.py)
 add_test(NAME compare_results_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_results_test.py)
+add_test(NAME outcome_table_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/outcome_table_test.py)
 add_test(NAME docs_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/docs_test.py)
 # `fitbench controllers` as it was before the registries became one (issue #29):
 # a change of the listing is a change of this file.
@@ -75,6 +76,14 @@ target_link_libraries(rigid_reference_test PRIVATE fitbench::bench)
 target_compile_definitions(rigid_reference_test PRIVATE FITBENCH_ISA_LEVEL="${FITBENCH_ISA_LEVEL}")
 fitbench_test(compliance_test scenes/compliance_test.cpp)
 fitbench_test(stock_bullet_test scenes/stock_bullet_test.cpp)
+
+# Plugins of the fitbench executable (controllers/plugin.h): the pd_damping
+# example built in the tree, and one that claims another ABI.
+add_library(test_pd_damping_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/pd_damping/pd_damping.cpp)
+target_link_libraries(test_pd_damping_plugin PRIVATE fitbench::plugin)
+add_library(test_skewed_plugin MODULE plugin/skewed_plugin.cpp)
+add_test(NAME plugin_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin/plugin_test.sh $<TARGET_FILE:fitbench>
+                                  $<TARGET_FILE:test_pd_damping_plugin> $<TARGET_FILE:test_skewed_plugin>)
 
 # The installed package and the user-controller example built against it.
 add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}

@@ -10,6 +10,7 @@
 #include "fitbench/bench/main.h"
 #include "fitbench/bench/ranges.h"
 #include "fitbench/controllers/controller.h"
+#include "fitbench/controllers/plugin.h"
 #include "fitbench/meshes/part.h"
 #include "fitbench/scenes/scene_file.h"
 
@@ -35,6 +36,11 @@ namespace fitbench::cli {
 int main(int argc, char** argv) {
   CLI::App app{"fitbench: a benchmark of force controllers for contact-rich robotic assembly"};
   app.require_subcommand(1);
+  app.fallthrough();  // --plugin is accepted after the subcommand too
+  std::vector<std::string> plugin_paths;
+  app.add_option("--plugin", plugin_paths,
+                 "load controllers from a plugin (a shared library built against fitbench::plugin; repeatable; "
+                 "also FITBENCH_PLUGIN_PATH, colon-separated files or directories)");
 
   auto* demo = app.add_subcommand("demo", "Run a short free-space episode of the arm with a controller and print "
                                           "drift, real-time factor and update latency");
@@ -188,8 +194,10 @@ int main(int argc, char** argv) {
   board->add_option("--suite", suite_filter, "only this suite's episodes");
   std::string board_by = "fit";
   int board_bins = 5;
-  board->add_option("--by", board_by, "fit: per scene, fit and size; clearance: success per realized-clearance bin")
-      ->check(CLI::IsMember({"fit", "clearance"}))
+  board->add_option("--by", board_by,
+                    "fit: per scene, fit and size; clearance: success per realized-clearance bin; any other key "
+                    "(a swept parameter, scene key or start field, e.g. damping, compliance.preset, misalign_rad): "
+                    "success per value of it, one column each")
       ->capture_default_str();
   board->add_option("--bins", board_bins, "clearance bins per scene and size (with --by clearance)")
       ->check(CLI::Range(1, 1000))
@@ -224,6 +232,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    controllers::loadPluginsFromEnvironment();
+    for (const auto& p : plugin_paths) controllers::loadPlugin(p);
     if (*demo) return cli::demo(controller, cli::parseParams(demo_params), duration, substeps, urdf, !no_friction);
     if (*ctrls) return cli::listControllers();
     if (*ranges) {
@@ -259,7 +269,8 @@ int main(int argc, char** argv) {
       return cli::run(rc);
     }
     if (*board) return board_by == "clearance" ? cli::clearanceLeaderboard(db, suite_filter, board_bins)
-                                               : cli::leaderboard(db, suite_filter);
+                       : board_by == "fit"     ? cli::leaderboard(db, suite_filter)
+                                               : cli::pivotLeaderboard(db, suite_filter, board_by);
     if (*lat) return cli::latency(db, suite_filter);
     if (*hist) return cli::history(db, suite_filter, hist_record, hist_json, hist_csv);
     if (*exp) return cli::exportResults(db, suite_filter, format, all_versions);

@@ -1,4 +1,5 @@
 #include "fitbench/bench/commands.h"
+#include "fitbench/controllers/plugin.h"
 
 #include <atomic>
 #include <cctype>
@@ -10,6 +11,9 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
+
+#include <unistd.h>
 
 #include "fitbench/common/json.h"
 #include "fitbench/bench/gate.h"
@@ -196,7 +200,10 @@ int slurm(const SlurmCommand& c) {
   const fs::path out = fs::absolute(c.out);
   fs::create_directories(out / "shards");
   fs::create_directories(out / "logs");
-  const std::string q_exe = shellQuote(exe.string()), q_out = shellQuote(out.string());
+  // The jobs load the plugins this command loaded.
+  std::string q_exe = shellQuote(exe.string());
+  for (const auto& p : controllers::loadedPlugins()) q_exe += " --plugin " + shellQuote(p.path);
+  const std::string q_out = shellQuote(out.string());
   std::string common;
   if (!c.partition.empty()) common += "#SBATCH --partition=" + c.partition + "\n";
   if (!c.time.empty()) common += "#SBATCH --time=" + c.time + "\n";
@@ -383,6 +390,14 @@ int clearanceLeaderboard(const std::string& db, const std::string& suite, int bi
   return 0;
 }
 
+int pivotLeaderboard(const std::string& db, const std::string& suite, const std::string& key) {
+  const auto rows = load(db, suiteName(suite));
+  const std::string table = pivotMarkdown(rows, key);  // refused before anything is printed
+  std::printf("## Leaderboard by %s%s (%zu episodes, latest result per configuration)\n\n%s", key.c_str(),
+              suite.empty() ? "" : (": suite " + suiteName(suite)).c_str(), rows.size(), table.c_str());
+  return 0;
+}
+
 int latency(const std::string& db, const std::string& suite) {
   const auto rows = load(db, suiteName(suite));
   std::printf("## Controller-update latency%s (%zu episodes)\n\n%s", suite.empty() ? "" : (": suite " + suiteName(suite)).c_str(),
@@ -494,37 +509,90 @@ std::string writeReportReplays(const std::vector<StoredEpisode>& rows, const std
 }
 }  // namespace
 
+// The leaderboard as report.py takes it: its Markdown (the report's tables, with
+// the leaderboard's own definitions), its rows (board.csv: the success chart) and,
+// per row split from its variant by a configuration field, that field's value
+// (swept.csv: the plots against each swept key).
+void writeReportBoard(const std::vector<StoredEpisode>& rows, const std::string& dir) {
+  std::ofstream md(dir + "/board.md");
+  md << leaderboardMarkdown(bench::leaderboard(rows)) << "\n" << adjacentMarkdown(bench::adjacentComparisons(rows));
+  std::ofstream board(dir + "/board.csv"), swept(dir + "/swept.csv");
+  const std::string head = "table,variant,row,n,successes,rate,ci_lo,ci_hi,depth_q25,depth_q50,depth_q75,"
+                           "median_peak_force_N";
+  board << head << ",group,bootstrap\n";
+  swept << head << ",field,value\n";
+  for (const auto& g : leaderboardGroups(rows)) {
+    const BoardRow& r = g.row;
+    const std::string table = r.scene + ", " + r.fit + (r.diameter_mm > 0 ? ", " + jsonNumber(r.diameter_mm) + " mm" : "");
+    std::ostringstream line;
+    line << csvField(table) << "," << csvField(g.variant) << "," << csvField(r.controller) << "," << r.n << ","
+         << r.successes << "," << jsonNumber(r.success_rate) << "," << jsonNumber(r.ci.lo) << "," << jsonNumber(r.ci.hi)
+         << "," << jsonNumber(r.depth_fraction_q25) << "," << jsonNumber(r.depth_fraction_q50) << ","
+         << jsonNumber(r.depth_fraction_q75) << "," << jsonNumber(r.median_peak_force_N);
+    board << line.str() << "," << csvField(r.group) << "," << (r.bootstrap_ci ? 1 : 0) << "\n";
+    for (const auto& [field, value] : g.differing) swept << line.str() << "," << csvField(field) << "," << csvField(value) << "\n";
+  }
+  if (!md || !board || !swept) throw std::runtime_error(dir + ": cannot write the report's tables");
+}
+
 int report(const std::string& db, const std::string& suite, const std::string& out_dir, bool replays) {
-  fs::create_directories(out_dir);
-  const std::string csv = out_dir + "/episodes.csv";
-  {
-    FILE* f = std::fopen(csv.c_str(), "w");
-    if (!f) throw std::runtime_error(csv + ": cannot write");
-    try {
-      exportResults(db, suite, "csv", false, f);
-    } catch (...) {
+  const auto rows = load(db, suiteName(suite));
+  if (rows.empty()) throw InputError("report: " + db + ": no episodes" + (suite.empty() ? "" : " of suite " + suiteName(suite)));
+  if (replays)  // the replays re-run episodes: every controller must be here (a plugin's too)
+    for (const auto& r : rows)
+      if (!controllers::ControllerRegistry::instance().find(r.controller))
+        throw InputError("report: the stored episodes use controller '" + r.controller +
+                         "', which is not registered (a plugin's? load it with --plugin PATH.so; or --no-replays)");
+  // Written beside OUT and moved in when complete: a failed report leaves OUT as it was.
+  const fs::path out = fs::absolute(out_dir).lexically_normal();
+  const fs::path tmp = out.string() + ".partial-" + std::to_string(::getpid());
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp);
+  try {
+    const std::string dir = tmp.string(), csv = dir + "/episodes.csv";
+    {
+      FILE* f = std::fopen(csv.c_str(), "w");
+      if (!f) throw std::runtime_error(csv + ": cannot write");
+      try {
+        exportResults(db, suite, "csv", false, f);
+      } catch (...) {
+        std::fclose(f);
+        throw;
+      }
       std::fclose(f);
-      throw;
     }
-    std::fclose(f);
+    writeReportBoard(rows, dir);
+    // The nightly history, when there is one: the report plots it over time.
+    std::string history_csv;
+    const auto hist = ResultsDb(db, ResultsDb::Access::kReadOnly).history(suiteName(suite));
+    if (!hist.empty()) {
+      history_csv = dir + "/history.csv";
+      writeHistoryCsv(hist, history_csv);
+    }
+    const std::string script = scenes::dataDirectory() + "/tools/report.py";
+    const char* py = std::getenv("FITBENCH_PYTHON");
+    const std::string python = py ? py : (fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
+    const std::string replay_csv = replays ? writeReportReplays(rows, dir) : "";
+    const std::string cmd = python + " " + shellQuote(script) + " " + shellQuote(csv) + " " + shellQuote(dir) +
+                            " --board " + shellQuote(dir + "/board.md") + " --rows " + shellQuote(dir + "/board.csv") +
+                            " --swept " + shellQuote(dir + "/swept.csv") +
+                            (history_csv.empty() ? "" : " --history " + shellQuote(history_csv)) +
+                            (replay_csv.empty() ? "" : " --replays " + shellQuote(replay_csv));
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0)
+      throw std::runtime_error("report: `" + cmd + "` failed (is python3-matplotlib installed? tools/setup.sh installs it)");
+    fs::create_directories(out);  // entry by entry: what else OUT holds stays
+    for (const auto& e : fs::directory_iterator(tmp)) {
+      const fs::path to = out / e.path().filename();
+      fs::remove_all(to);
+      fs::rename(e.path(), to);
+    }
+    fs::remove_all(tmp, ec);
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
   }
-  // The nightly history, when there is one: the report plots it over time.
-  std::string history_csv;
-  const auto hist = ResultsDb(db, ResultsDb::Access::kReadOnly).history(suiteName(suite));
-  if (!hist.empty()) {
-    history_csv = out_dir + "/history.csv";
-    writeHistoryCsv(hist, history_csv);
-  }
-  const std::string script = scenes::dataDirectory() + "/tools/report.py";
-  const char* py = std::getenv("FITBENCH_PYTHON");
-  const std::string python = py ? py : (fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
-  const std::string replay_csv =
-      replays ? writeReportReplays(load(db, suiteName(suite)), out_dir) : "";
-  const std::string cmd = python + " '" + script + "' '" + csv + "' '" + out_dir + "'" +
-                          (history_csv.empty() ? "" : " --history '" + history_csv + "'") +
-                          (replay_csv.empty() ? "" : " --replays '" + replay_csv + "'");
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) throw std::runtime_error("report: `" + cmd + "` failed (is python3-matplotlib installed? tools/setup.sh installs it)");
   std::printf("report: %s/report.md and %s/report.html\n", out_dir.c_str(), out_dir.c_str());
   return 0;
 }

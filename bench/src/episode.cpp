@@ -207,7 +207,8 @@ ResolvedEpisode resolveEpisode(const EpisodeOptions& in) {
   j.addRaw("resolved_params", resolved.str());
   // A law from outside fitbench: the code that ran it (fitbench's own laws are
   // covered by the code version in the key).
-  if (info->code_identity != "fitbench") j.add("code", info->code_identity);
+  const std::string code = registry.codeIdentity(o.controller, o.params);
+  if (code != "fitbench") j.add("code", code);
   r.json = j.str();
   r.key = fnv1aHex(r.json + "|" + codeVersion());
   return r;

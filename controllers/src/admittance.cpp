@@ -4,6 +4,24 @@
 
 namespace fitbench::controllers {
 
+const ParamRows<AdmittanceConfig>& admittanceParamRows() {
+  using C = AdmittanceConfig;
+  static const ParamRows<C> rows = {
+      axis("mass", &C::mass, "M_a per task axis [kg, kg m^2] (assumed)", true),
+      axis("damping", &C::damping, "D_a [N s/m, N m s/rad] (assumed: 2 sqrt(M_a K_a), z as x)", true),
+      axis("stiffness", &C::stiffness, "K_a [N/m, N m/rad] (the impedance law's, z: 0)", true),
+      axis("feed", &C::feed, "wrench set-point [N, N m]: in contact F_ext -> -feed"),
+      axis("inner_stiffness", &C::inner_stiffness, "inner loop K_in [N/m, N m/rad] (assumed)", true),
+      axis("inner_damping", &C::inner_damping, "inner loop D_in [N s/m, N m s/rad] (assumed: 2 sqrt(Lambda K_in))",
+           true),
+  };
+  return rows;
+}
+
+AdmittanceConfig admittanceConfigFrom(const Params& p, AdmittanceConfig c) {
+  return readConfig(admittanceParamRows(), p, c);
+}
+
 AdmittanceLaw::AdmittanceLaw(const AdmittanceConfig& c, double T) : cfg_(c), T_(T) {
   if (!c.mass.allFinite() || (c.mass.array() <= 0).any())
     throw ConfigError("controller parameter 'mass': values must be finite and > 0");
@@ -33,28 +51,11 @@ const Vector6& AdmittanceLaw::step(const TaskState& s) noexcept {
 namespace builtin {
 
 TaskLawInfo admittanceLaw() {
-  const AdmittanceConfig d;
-  return {"admittance",
-          "admittance M_a y'' + D_a y' + K_a y = F_ext + feed moving the set-point of an inner impedance "
-          "(the structure of ros2_controllers' admittance_controller)",
-          {{"mass", axisText(d.mass), "M_a per task axis [kg, kg m^2] (assumed)"},
-           {"damping", axisText(d.damping), "D_a [N s/m, N m s/rad] (assumed: 2 sqrt(M_a K_a), z as x)"},
-           {"stiffness", axisText(d.stiffness), "K_a [N/m, N m/rad] (the impedance law's, z: 0)"},
-           {"feed", axisText(d.feed), "wrench set-point [N, N m]: in contact F_ext -> -feed"},
-           {"inner_stiffness", axisText(d.inner_stiffness), "inner loop K_in [N/m, N m/rad] (assumed)"},
-           {"inner_damping", axisText(d.inner_damping), "inner loop D_in [N s/m, N m s/rad] (assumed: 2 sqrt(Lambda K_in))"}},
-          {"mass", "damping", "stiffness", "feed", "inner_stiffness", "inner_damping"},
-          [d](const Params& p, double T) -> std::unique_ptr<TaskSpaceLaw> {
-            AdmittanceConfig c = d;
-            c.mass = axisParam(p, "mass", c.mass, true);
-            c.damping = axisParam(p, "damping", c.damping, true);
-            c.stiffness = axisParam(p, "stiffness", c.stiffness, true);
-            c.feed = axisParam(p, "feed", c.feed, false);
-            c.inner_stiffness = axisParam(p, "inner_stiffness", c.inner_stiffness, true);
-            c.inner_damping = axisParam(p, "inner_damping", c.inner_damping, true);
-            return std::make_unique<AdmittanceLaw>(c, T);
-          },
-          TaskSpaceOptions{}};
+  return makeLawInfo<AdmittanceConfig, AdmittanceLaw>(
+      "admittance",
+      "admittance M_a y'' + D_a y' + K_a y = F_ext + feed moving the set-point of an inner impedance "
+      "(the structure of ros2_controllers' admittance_controller)",
+      {}, admittanceParamRows());
 }
 
 }  // namespace builtin

@@ -17,7 +17,6 @@ std::vector<TaskLawInfo> taskLawInfos();  // all of the above, in listing order
 ControllerInfo passivityControlInfo();    // tdpc: wraps any registered law
 ControllerInfo scriptedInfo();            // the physics-test and seating driver
 
-// Shared validation helpers for factories.
-Vector7 vector7(const Params& p, const std::string& key, const Vector7& fallback, bool non_negative);
+std::string fileHash(const std::string& path);  // FNV-1a 64 of the bytes, hex
 
 }  // namespace fitbench::controllers::builtin

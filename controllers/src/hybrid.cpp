@@ -6,6 +6,23 @@
 
 namespace fitbench::controllers {
 
+const ParamRows<HybridConfig>& hybridParamRows() {
+  using C = HybridConfig;
+  static const ParamRows<C> rows = {
+      axis("selection", &C::selection, "1: force axis, 0: motion axis", true),
+      axis("feed", &C::feed, "desired wrench of the robot on the environment, force axes [N, N m]"),
+      axis("force_kp", &C::force_kp, "proportional force gain [-] (assumed)", true),
+      axis("force_ki", &C::force_ki, "integral force gain [1/s] (assumed)", true),
+      axis("force_damping", &C::force_damping, "active damping on force axes [N s/m, N m s/rad] (assumed)", true),
+      axis("integral_limit", &C::integral_limit, "clamp of the integral term [N, N m] (assumed)", true),
+      axis("stiffness", &C::stiffness, "motion axes K [N/m, N m/rad] (libfranka example)", true),
+      axis("damping", &C::damping, "motion axes D [N s/m, N m s/rad] (libfranka example: 2 sqrt(K))", true),
+  };
+  return rows;
+}
+
+HybridConfig hybridConfigFrom(const Params& p, HybridConfig c) { return readConfig(hybridParamRows(), p, c); }
+
 HybridLaw::HybridLaw(const HybridConfig& c, double T) : cfg_(c), T_(T) {
   for (int i = 0; i < 6; ++i)
     if (c.selection(i) != 0.0 && c.selection(i) != 1.0)
@@ -40,32 +57,11 @@ const Vector6& HybridLaw::step(const TaskState& s) noexcept {
 namespace builtin {
 
 TaskLawInfo hybridLaw() {
-  const HybridConfig d;
-  return {"hybrid",
-          "hybrid force/motion (Raibert & Craig 1981): PI force control on the selected axes, stiffness/damping on "
-          "the others",
-          {{"selection", axisText(d.selection), "1: force axis, 0: motion axis"},
-           {"feed", axisText(d.feed), "desired wrench of the robot on the environment, force axes [N, N m]"},
-           {"force_kp", axisText(d.force_kp), "proportional force gain [-] (assumed)"},
-           {"force_ki", axisText(d.force_ki), "integral force gain [1/s] (assumed)"},
-           {"force_damping", axisText(d.force_damping), "active damping on force axes [N s/m, N m s/rad] (assumed)"},
-           {"integral_limit", axisText(d.integral_limit), "clamp of the integral term [N, N m] (assumed)"},
-           {"stiffness", axisText(d.stiffness), "motion axes K [N/m, N m/rad] (libfranka example)"},
-           {"damping", axisText(d.damping), "motion axes D [N s/m, N m s/rad] (libfranka example: 2 sqrt(K))"}},
-          {"selection", "feed", "force_kp", "force_ki", "force_damping", "integral_limit", "stiffness", "damping"},
-          [d](const Params& p, double T) -> std::unique_ptr<TaskSpaceLaw> {
-            HybridConfig c = d;
-            c.selection = axisParam(p, "selection", c.selection, true);
-            c.feed = axisParam(p, "feed", c.feed, false);
-            c.force_kp = axisParam(p, "force_kp", c.force_kp, true);
-            c.force_ki = axisParam(p, "force_ki", c.force_ki, true);
-            c.force_damping = axisParam(p, "force_damping", c.force_damping, true);
-            c.integral_limit = axisParam(p, "integral_limit", c.integral_limit, true);
-            c.stiffness = axisParam(p, "stiffness", c.stiffness, true);
-            c.damping = axisParam(p, "damping", c.damping, true);
-            return std::make_unique<HybridLaw>(c, T);
-          },
-          TaskSpaceOptions{}};
+  return makeLawInfo<HybridConfig, HybridLaw>(
+      "hybrid",
+      "hybrid force/motion (Raibert & Craig 1981): PI force control on the selected axes, stiffness/damping on "
+      "the others",
+      {}, hybridParamRows());
 }
 
 }  // namespace builtin

@@ -4,23 +4,17 @@
 
 namespace fitbench::controllers {
 
-const std::set<std::string>& impedanceParamKeys() {
-  static const std::set<std::string> keys = {"stiffness", "damping", "feed"};
-  return keys;
+const ParamRows<ImpedanceConfig>& impedanceParamRows() {
+  using C = ImpedanceConfig;
+  static const ParamRows<C> rows = {
+      axis("stiffness", &C::stiffness, "K per task axis [N/m, N m/rad] (libfranka example; z: 0, the feed axis)", true),
+      axis("damping", &C::damping, "D per task axis [N s/m, N m s/rad] (libfranka example: 2 sqrt(K))", true),
+      axis("feed", &C::feed, "constant feed wrench [N, N m] (-20 N along z: the paper controllers' feed)"),
+  };
+  return rows;
 }
 
-ImpedanceConfig impedanceConfigFrom(const Params& p, ImpedanceConfig c) {
-  c.stiffness = axisParam(p, "stiffness", c.stiffness, true);
-  c.damping = axisParam(p, "damping", c.damping, true);
-  c.feed = axisParam(p, "feed", c.feed, false);
-  return c;
-}
-
-std::vector<ParamInfo> impedanceParamInfos(const ImpedanceConfig& c) {
-  return {{"stiffness", axisText(c.stiffness), "K per task axis [N/m, N m/rad] (libfranka example; z: 0, the feed axis)"},
-          {"damping", axisText(c.damping), "D per task axis [N s/m, N m s/rad] (libfranka example: 2 sqrt(K))"},
-          {"feed", axisText(c.feed), "constant feed wrench [N, N m] (-20 N along z: the paper controllers' feed)"}};
-}
+ImpedanceConfig impedanceConfigFrom(const Params& p, ImpedanceConfig c) { return readConfig(impedanceParamRows(), p, c); }
 
 ImpedanceLaw::ImpedanceLaw(const ImpedanceConfig& c) : cfg_(c) {
   if (!c.stiffness.allFinite() || (c.stiffness.array() < 0).any())
@@ -42,13 +36,9 @@ const Vector6& ImpedanceLaw::stepAbout(const TaskState& s, const Vector6& offset
 namespace builtin {
 
 TaskLawInfo impedanceLaw() {
-  const ImpedanceConfig d;
-  return {"impedance", "Cartesian impedance (Hogan 1985), F = K (x_d - x) - D x' + feed, x_d the pose at reset",
-          impedanceParamInfos(d), impedanceParamKeys(),
-          [d](const Params& p, double) -> std::unique_ptr<TaskSpaceLaw> {
-            return std::make_unique<ImpedanceLaw>(impedanceConfigFrom(p, d));
-          },
-          TaskSpaceOptions{}};
+  return makeLawInfo<ImpedanceConfig, ImpedanceLaw>(
+      "impedance", "Cartesian impedance (Hogan 1985), F = K (x_d - x) - D x' + feed, x_d the pose at reset", {},
+      impedanceParamRows());
 }
 
 }  // namespace builtin

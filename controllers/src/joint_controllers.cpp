@@ -7,22 +7,6 @@
 
 namespace fitbench::controllers::builtin {
 
-Vector7 vector7(const Params& p, const std::string& key, const Vector7& fallback, bool non_negative) {
-  std::vector<double> def(fallback.data(), fallback.data() + kNumJoints);
-  std::vector<double> v = p.vector(key, def);
-  if (v.size() == 1) v.assign(kNumJoints, v[0]);
-  if (v.size() != static_cast<std::size_t>(kNumJoints))
-    throw ConfigError("controller parameter '" + key + "': expected 1 or 7 values, got " + std::to_string(v.size()));
-  Vector7 out;
-  for (int i = 0; i < kNumJoints; ++i) {
-    if (non_negative && v[i] < 0.0)
-      throw ConfigError("controller parameter '" + key + "[" + std::to_string(i) + "]': must be >= 0, got " +
-                        std::to_string(v[i]));
-    out(i) = v[i];
-  }
-  return out;
-}
-
 namespace {
 
 // τ = g(q): the arm floats; any external force moves it.
@@ -70,35 +54,34 @@ class JointPdHold final : public Controller {
 
 }  // namespace
 
+namespace {
+struct NoParams {};
+struct JointPdConfig {
+  Vector7 kp = (Vector7() << 600, 600, 600, 600, 250, 150, 50).finished();  // [N m/rad]
+  Vector7 kd = (Vector7() << 50, 50, 50, 20, 20, 20, 10).finished();        // [N m s/rad]
+  double velocity_cutoff_hz = 100.0;
+};
+}  // namespace
+
 ControllerInfo gravityCompensationInfo() {
-  return {"gravity_comp",
-          "joint torques = gravity torques of the model; nothing else",
-          {},
-          [](const Params& p, std::shared_ptr<const RobotModel> model, double) -> std::unique_ptr<Controller> {
-            p.rejectUnknown({}, "gravity_comp");
-            return std::make_unique<GravityCompensation>(std::move(model));
-          },
-          ""};  // code identity: set by the registry
+  return makeControllerInfo<NoParams>(
+      "gravity_comp", "joint torques = gravity torques of the model; nothing else", {}, {},
+      [](const NoParams&, std::shared_ptr<const RobotModel> model, double) -> std::unique_ptr<Controller> {
+        return std::make_unique<GravityCompensation>(std::move(model));
+      });
 }
 
 ControllerInfo jointPdHoldInfo() {
-  return {"joint_pd",
-          "joint-space PD hold of the initial configuration with gravity and Coriolis compensation",
-          {{"kp", "600,600,600,600,250,150,50", "joint stiffness [N m/rad], 1 or 7 values"},
-           {"kd", "50,50,50,20,20,20,10", "joint damping [N m s/rad], 1 or 7 values"},
-           {"velocity_cutoff_hz", "100", "cutoff of the encoder differentiator [Hz]"}},
-          [](const Params& p, std::shared_ptr<const RobotModel> model, double period_s) -> std::unique_ptr<Controller> {
-            p.rejectUnknown({"kp", "kd", "velocity_cutoff_hz"}, "joint_pd");
-            Vector7 kp_def, kd_def;
-            kp_def << 600, 600, 600, 600, 250, 150, 50;
-            kd_def << 50, 50, 50, 20, 20, 20, 10;
-            const Vector7 kp = vector7(p, "kp", kp_def, true);
-            const Vector7 kd = vector7(p, "kd", kd_def, true);
-            const double fc = p.scalar("velocity_cutoff_hz", 100.0);
-            checkCutoffParam(fc, period_s, "velocity_cutoff_hz");
-            return std::make_unique<JointPdHold>(std::move(model), kp, kd, fc, period_s);
-          },
-          ""};  // code identity: set by the registry
+  using C = JointPdConfig;
+  return makeControllerInfo<C>(
+      "joint_pd", "joint-space PD hold of the initial configuration with gravity and Coriolis compensation", {},
+      {joints("kp", &C::kp, "joint stiffness [N m/rad], 1 or 7 values", true),
+       joints("kd", &C::kd, "joint damping [N m s/rad], 1 or 7 values", true),
+       scalar("velocity_cutoff_hz", &C::velocity_cutoff_hz, "cutoff of the encoder differentiator [Hz]")},
+      [](const C& c, std::shared_ptr<const RobotModel> model, double period_s) -> std::unique_ptr<Controller> {
+        checkCutoffParam(c.velocity_cutoff_hz, period_s, "velocity_cutoff_hz");
+        return std::make_unique<JointPdHold>(std::move(model), c.kp, c.kd, c.velocity_cutoff_hz, period_s);
+      });
 }
 
 }  // namespace fitbench::controllers::builtin

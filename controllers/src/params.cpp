@@ -46,4 +46,50 @@ void Params::rejectUnknown(const std::set<std::string>& known, const std::string
     if (!known.count(k)) throw ConfigError(owner + ": unknown parameter '" + k + "' (known: " + joinComma(known) + ")");
 }
 
+std::string numberText(double x) { return fitbench::numberText(x, 6); }
+
+std::string axisText(const Vector6& v) {
+  std::string s;
+  for (int i = 0; i < 6; ++i) s += (i ? "," : "") + numberText(v(i));
+  return s;
+}
+
+std::string jointText(const Vector7& v) {
+  std::string s;
+  for (int i = 0; i < kNumJoints; ++i) s += (i ? "," : "") + numberText(v(i));
+  return s;
+}
+
+namespace {
+
+template <int N>
+Eigen::Matrix<double, N, 1> fixedParam(const Params& p, const std::string& key,
+                                       const Eigen::Matrix<double, N, 1>& fallback, bool non_negative,
+                                       bool one_for_all, const char* shape) {
+  std::vector<double> v = p.vector(key, {});
+  if (v.empty()) return fallback;
+  if (one_for_all && v.size() == 1) v.assign(N, v[0]);
+  if (v.size() != static_cast<std::size_t>(N))
+    throw ConfigError("controller parameter '" + key + "': expected " + shape + ", got " + std::to_string(v.size()));
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) {
+    if (!std::isfinite(v[i]) || (non_negative && v[i] < 0.0))
+      throw ConfigError("controller parameter '" + key + "[" + std::to_string(i) + "]': must be finite" +
+                        (non_negative ? " and >= 0" : "") + ", got " + numberText(v[i]));
+    out(i) = v[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+Vector6 axisParam(const Params& p, const std::string& key, const Vector6& fallback, bool non_negative) {
+  return fixedParam<6>(p, key, fallback, non_negative, false, "6 values (Fx,Fy,Fz,Tx,Ty,Tz)");
+}
+
+Vector7 jointParam(const Params& p, const std::string& key, const Vector7& fallback, bool non_negative,
+                   bool one_for_all) {
+  return fixedParam<kNumJoints>(p, key, fallback, non_negative, one_for_all, one_for_all ? "1 or 7 values" : "7 values");
+}
+
 }  // namespace fitbench::controllers

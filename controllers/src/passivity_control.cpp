@@ -47,43 +47,46 @@ std::vector<std::string> builtInLawNames() {
 }
 }  // namespace
 
+struct TdpcConfig {
+  std::string inner = "impedance";
+  Vector6 alpha_max = Vector6::Constant(std::numeric_limits<double>::infinity());
+};
+
 ControllerInfo passivityControlInfo() {
   const std::string name = "tdpc";
-  std::vector<ParamInfo> params = {
-      {"inner", "impedance",
-       "the wrapped task-space law (any of: " + joinComma(builtInLawNames()) +
-           "); its parameters are accepted too"},
-      {"alpha_max", "inf,inf,inf,inf,inf,inf", "limit of the variable damper [N s/m, N m s/rad] (0: observer only)"}};
+  using C = TdpcConfig;
+  const ParamRows<C> rows = {
+      text("inner", &C::inner,
+           "the wrapped task-space law (any of: " + joinComma(builtInLawNames()) + "); its parameters are accepted too"),
+      axis("alpha_max", &C::alpha_max, "limit of the variable damper [N s/m, N m s/rad] (0: observer only)", true)};
+  std::vector<ParamInfo> params = paramListing(rows, C{});
   for (auto& p : taskSpaceParamInfos(TaskSpaceOptions{})) params.push_back(std::move(p));
   return {name,
           "time-domain passivity control (Hannaford & Ryu 2002): passivity observer and variable damper per task "
           "axis around an inner law",
           params,
-          [name](const Params& p, std::shared_ptr<const RobotModel> model, double T) -> std::unique_ptr<Controller> {
-            const std::string inner_name = p.string("inner", "impedance");
+          [name, rows](const Params& p, std::shared_ptr<const RobotModel> model, double T) -> std::unique_ptr<Controller> {
+            const C c = readConfig(rows, p, C{});
             const ControllerRegistry& reg = ControllerRegistry::instance();
-            if (inner_name == name)
+            if (c.inner == name)
               throw ConfigError("controller parameter 'inner': tdpc cannot wrap tdpc (it wraps a task-space law)");
-            const TaskLawInfo* inner = reg.findLaw(inner_name);
+            const TaskLawInfo* inner = reg.findLaw(c.inner);
             if (!inner)
-              throw ConfigError("controller parameter 'inner': unknown task-space law '" + inner_name +
+              throw ConfigError("controller parameter 'inner': unknown task-space law '" + c.inner +
                                 "' (known: " + joinComma(reg.lawNames()) + ")");
+            const std::set<std::string> own = paramKeys(rows);
             std::set<std::string> known = inner->keys;
             known.insert(taskSpaceParamKeys().begin(), taskSpaceParamKeys().end());
-            known.insert({"inner", "alpha_max"});
-            p.rejectUnknown(known, name + " (inner " + inner_name + ")");
-            const double inf = std::numeric_limits<double>::infinity();
-            Vector6 alpha_max = Vector6::Constant(inf);
-            const std::vector<double> a = p.vector("alpha_max", {});
-            if (!a.empty()) alpha_max = axisParam(p, "alpha_max", alpha_max, true);
+            known.insert(own.begin(), own.end());
+            p.rejectUnknown(known, name + " (inner " + c.inner + ")");
             Params rest;  // the inner law's own parameters
             for (const auto& [k, v] : p.numbers())
-              if (k != "alpha_max") rest.set(k, v);
+              if (!own.count(k)) rest.set(k, v);
             for (const auto& [k, v] : p.strings())
-              if (k != "inner") rest.setString(k, v);
+              if (!own.count(k)) rest.setString(k, v);
             return std::make_unique<TaskSpaceController>(
                 std::move(model), taskSpaceOptionsFrom(p, inner->layer_defaults),
-                std::make_unique<PassivityControlLaw>(inner->create(rest, T), alpha_max), T);
+                std::make_unique<PassivityControlLaw>(inner->create(rest, T), c.alpha_max), T);
           },
           ""};  // code identity: set by the registry
 }

@@ -35,25 +35,37 @@ const TaskLawInfo* ControllerRegistry::findLaw(const std::string& name) const {
   return nullptr;
 }
 
+std::string ControllerRegistry::codeIdentity(const std::string& name, const Params& params) const {
+  const ControllerInfo* info = find(name);
+  if (!info) return "";
+  std::string id = info->code_identity;
+  const std::string inner = params.strings().count("inner") ? params.strings().at("inner") : "";
+  const ControllerInfo* wrapped = inner.empty() || !findLaw(inner) ? nullptr : find(inner);
+  if (wrapped && wrapped->code_identity != "fitbench") id += " inner " + inner + ":" + wrapped->code_identity;
+  return id;
+}
+
 std::vector<std::string> ControllerRegistry::lawNames() const {
   std::vector<std::string> n;
   for (const auto& l : laws_) n.push_back(l->name);
   return n;
 }
 
+std::string builtin::fileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 of the file
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ull;
+    if (!in) break;
+  }
+  char hex[20];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
 const std::string& programIdentity() {
-  static const std::string id = [] {
-    std::ifstream in("/proc/self/exe", std::ios::binary);
-    std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 of the file
-    char buf[1 << 16];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-      for (std::streamsize i = 0; i < in.gcount(); ++i) h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ull;
-      if (!in) break;
-    }
-    char hex[24];
-    std::snprintf(hex, sizeof hex, "exe:%016llx", static_cast<unsigned long long>(h));
-    return std::string(hex);
-  }();
+  static const std::string id = "exe:" + builtin::fileHash("/proc/self/exe");
   return id;
 }
 
@@ -87,7 +99,8 @@ ControllerRegistry& ControllerRegistry::instance() {
 void ControllerRegistry::add(ControllerInfo info) {
   if (find(info.name)) throw ConfigError("controller '" + info.name + "' is already registered");
   if (!info.create) throw ConfigError("controller '" + info.name + "' has no factory");
-  if (info.code_identity.empty()) info.code_identity = programIdentity();
+  if (info.code_identity.empty())
+    info.code_identity = addition_identity_.empty() ? programIdentity() : addition_identity_;
   infos_.push_back(std::move(info));
 }
 

@@ -23,23 +23,19 @@ namespace fitbench::controllers {
 
 namespace {
 
+struct ScriptedConfig {
+  double push_N = 20.0, d_push = 1000.0, omega_lateral = 100.0, omega_rot = 100.0, zeta = 1.0;
+  double point_offset_m = 0.0, yaw_rate_rad_s = 0.0;
+  Vector7 armature = Vector7::Zero();
+};
+
 class ScriptedDriver final : public Controller {
  public:
-  ScriptedDriver(std::shared_ptr<const RobotModel> model, const Params& p, double T)
-      : model_(std::move(model)), data_(model_->createData()), push_(p.scalar("push_N", 20.0)),
-        d_push_(p.scalar("d_push", 1000.0)),
-        w_lat_(p.scalar("omega_lateral", 100.0)), w_rot_(p.scalar("omega_rot", 100.0)), zeta_(p.scalar("zeta", 1.0)),
-        offset_(p.scalar("point_offset_m", 0.0)), yaw_rate_(p.scalar("yaw_rate_rad_s", 0.0)), T_(T), qdot_(makeDifferentiator<kNumJoints>(100.0, T)),
-        az_(makeDifferentiator<1>(100.0, T)) {
-    p.rejectUnknown({"push_N", "d_push", "omega_lateral", "omega_rot", "zeta", "point_offset_m", "yaw_rate_rad_s",
-                     "armature"},
-                    "scripted");
-    const std::vector<double> a = p.vector("armature", std::vector<double>(kNumJoints, 0.0));
-    if (a.size() != static_cast<std::size_t>(kNumJoints)) throw ConfigError("scripted: armature needs 7 values");
-    for (int k = 0; k < kNumJoints; ++k) {
-      if (!(a[k] >= 0.0) || !std::isfinite(a[k])) throw ConfigError("scripted: armature values must be finite and >= 0");
-      armature_(k) = a[k];
-    }
+  ScriptedDriver(std::shared_ptr<const RobotModel> model, const ScriptedConfig& c, double T)
+      : model_(std::move(model)), data_(model_->createData()), push_(c.push_N), d_push_(c.d_push),
+        w_lat_(c.omega_lateral), w_rot_(c.omega_rot), zeta_(c.zeta), offset_(c.point_offset_m),
+        yaw_rate_(c.yaw_rate_rad_s), T_(T), qdot_(makeDifferentiator<kNumJoints>(100.0, T)),
+        az_(makeDifferentiator<1>(100.0, T)), armature_(c.armature) {
     if (w_lat_ < 0 || w_rot_ < 0 || zeta_ < 0 || d_push_ < 0)
       throw ConfigError("scripted: omega_*, zeta and d_push must be >= 0");
   }
@@ -92,8 +88,8 @@ class ScriptedDriver final : public Controller {
   double t_ = 0;
   FirstOrderFilter<kNumJoints> qdot_;
   FirstOrderFilter<1> az_;
+  Vector7 armature_;  // reflected rotor inertias added to M's diagonal
   Vector7 q0_ = Vector7::Zero();
-  Vector7 armature_ = Vector7::Zero();  // reflected rotor inertias added to M's diagonal
   Matrix3 R0_ = Matrix3::Identity();
   Vector3 p0_ = Vector3::Zero();
 };
@@ -103,21 +99,25 @@ class ScriptedDriver final : public Controller {
 namespace builtin {
 
 ControllerInfo scriptedInfo() {
-  return {"scripted",
-           "physics-test driver (not part of the zoo): task-space inverse dynamics holding the reset pose laterally "
-           "and in orientation at a control point, with a constant push along base -z",
-           {{"push_N", "20", "push along base -z [N]"},
-            {"d_push", "1000", "damping of the push [N s/m]: terminal speed push/d_push"},
-            {"omega_lateral", "100", "bandwidth of the lateral hold [rad/s]"},
-            {"omega_rot", "100", "bandwidth of the orientation hold [rad/s]"},
-            {"zeta", "1", "damping ratio of both holds"},
-            {"point_offset_m", "0", "control point along the tool z from the TCP [m] (the peg tip: its length)"},
-            {"yaw_rate_rad_s", "0", "the orientation reference turns about base z at this rate [rad/s] (screws)"},
-            {"armature", "0,0,0,0,0,0,0", "rotor inertias added to M's diagonal [kg m^2] (7 values)"}},
-           [](const Params& p, std::shared_ptr<const RobotModel> m, double T) -> std::unique_ptr<Controller> {
-             return std::make_unique<ScriptedDriver>(std::move(m), p, T);
-           },
-          ""};  // code identity: set by the registry
+  using C = ScriptedConfig;
+  return makeControllerInfo<C>(
+      "scripted",
+      "physics-test driver (not part of the zoo): task-space inverse dynamics holding the reset pose laterally "
+      "and in orientation at a control point, with a constant push along base -z",
+      {},
+      {scalar("push_N", &C::push_N, "push along base -z [N]"),
+       scalar("d_push", &C::d_push, "damping of the push [N s/m]: terminal speed push/d_push"),
+       scalar("omega_lateral", &C::omega_lateral, "bandwidth of the lateral hold [rad/s]"),
+       scalar("omega_rot", &C::omega_rot, "bandwidth of the orientation hold [rad/s]"),
+       scalar("zeta", &C::zeta, "damping ratio of both holds"),
+       scalar("point_offset_m", &C::point_offset_m,
+              "control point along the tool z from the TCP [m] (the peg tip: its length)"),
+       scalar("yaw_rate_rad_s", &C::yaw_rate_rad_s,
+              "the orientation reference turns about base z at this rate [rad/s] (screws)"),
+       joints("armature", &C::armature, "rotor inertias added to M's diagonal [kg m^2] (7 values)", true, false)},
+      [](const C& c, std::shared_ptr<const RobotModel> m, double T) -> std::unique_ptr<Controller> {
+        return std::make_unique<ScriptedDriver>(std::move(m), c, T);
+      });
 }
 
 }  // namespace builtin

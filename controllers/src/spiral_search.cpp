@@ -6,6 +6,23 @@
 
 namespace fitbench::controllers {
 
+const ParamRows<SpiralSearchConfig>& spiralSearchParamRows() {
+  using C = SpiralSearchConfig;
+  static const ParamRows<C> rows = [] {
+    ParamRows<C> r = nested(&C::impedance, impedanceParamRows());
+    r.push_back(scalar("pitch_m", &C::pitch_m, "radial growth of the spiral per turn [m] (assumed)"));
+    r.push_back(scalar("speed_m_s", &C::speed_m_s, "set-point speed along the spiral [m/s] (assumed)"));
+    r.push_back(scalar("max_radius_m", &C::max_radius_m, "radius at which the spiral restarts [m] (assumed)"));
+    r.push_back(scalar("drop_m", &C::drop_m, "sinking below the reset pose that ends the search [m] (assumed)"));
+    return r;
+  }();
+  return rows;
+}
+
+SpiralSearchConfig spiralSearchConfigFrom(const Params& p, SpiralSearchConfig c) {
+  return readConfig(spiralSearchParamRows(), p, c);
+}
+
 SpiralSearchLaw::SpiralSearchLaw(const SpiralSearchConfig& c) : cfg_(c), impedance_(c.impedance) {
   for (const auto& [v, name] : {std::pair{c.pitch_m, "pitch_m"}, std::pair{c.speed_m_s, "speed_m_s"},
                                 std::pair{c.max_radius_m, "max_radius_m"}, std::pair{c.drop_m, "drop_m"}})
@@ -39,28 +56,11 @@ const Vector6& SpiralSearchLaw::step(const TaskState& s) noexcept {
 namespace builtin {
 
 TaskLawInfo spiralSearchLaw() {
-  const SpiralSearchConfig d;
-  std::vector<ParamInfo> params = impedanceParamInfos(d.impedance);
-  params.push_back({"pitch_m", numberText(d.pitch_m), "radial growth of the spiral per turn [m] (assumed)"});
-  params.push_back({"speed_m_s", numberText(d.speed_m_s), "set-point speed along the spiral [m/s] (assumed)"});
-  params.push_back({"max_radius_m", numberText(d.max_radius_m), "radius at which the spiral restarts [m] (assumed)"});
-  params.push_back({"drop_m", numberText(d.drop_m), "sinking below the reset pose that ends the search [m] (assumed)"});
-  std::set<std::string> keys = impedanceParamKeys();
-  keys.insert({"pitch_m", "speed_m_s", "max_radius_m", "drop_m"});
-  return {"spiral_search",
-          "industrial spiral search: impedance with an Archimedean spiral set-point in the entry plane and a feed, "
-          "until the tool sinks into the hole",
-          params, keys,
-          [d](const Params& p, double) -> std::unique_ptr<TaskSpaceLaw> {
-            SpiralSearchConfig c = d;
-            c.impedance = impedanceConfigFrom(p, d.impedance);
-            c.pitch_m = p.scalar("pitch_m", c.pitch_m);
-            c.speed_m_s = p.scalar("speed_m_s", c.speed_m_s);
-            c.max_radius_m = p.scalar("max_radius_m", c.max_radius_m);
-            c.drop_m = p.scalar("drop_m", c.drop_m);
-            return std::make_unique<SpiralSearchLaw>(c);
-          },
-          TaskSpaceOptions{}};
+  return makeLawInfo<SpiralSearchConfig, SpiralSearchLaw>(
+      "spiral_search",
+      "industrial spiral search: impedance with an Archimedean spiral set-point in the entry plane and a feed, "
+      "until the tool sinks into the hole",
+      {}, spiralSearchParamRows());
 }
 
 }  // namespace builtin

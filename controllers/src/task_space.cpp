@@ -20,60 +20,28 @@ Vector3 orientationError(const Matrix3& R_ref, const Matrix3& R_actual) {
   return aa.angle() * aa.axis();
 }
 
-std::string numberText(double x) { return fitbench::numberText(x, 6); }
-
-std::string axisText(const Vector6& v) {
-  std::string s;
-  for (int i = 0; i < 6; ++i) s += (i ? "," : "") + numberText(v(i));
-  return s;
-}
-
-Vector6 axisParam(const Params& p, const std::string& key, const Vector6& fallback, bool non_negative) {
-  const std::vector<double> v = p.vector(key, {});
-  if (v.empty()) return fallback;
-  if (v.size() != 6)
-    throw ConfigError("controller parameter '" + key + "': expected 6 values (Fx,Fy,Fz,Tx,Ty,Tz), got " +
-                      std::to_string(v.size()));
-  Vector6 out;
-  for (int i = 0; i < 6; ++i) {
-    if (!std::isfinite(v[i]) || (non_negative && v[i] < 0.0))
-      throw ConfigError("controller parameter '" + key + "[" + std::to_string(i) + "]': must be finite" +
-                        (non_negative ? " and >= 0" : "") + ", got " + numberText(v[i]));
-    out(i) = v[i];
-  }
-  return out;
+const ParamRows<TaskSpaceOptions>& taskSpaceParamRows() {
+  using O = TaskSpaceOptions;
+  static const ParamRows<O> rows = {
+      scalar("velocity_cutoff_hz", &O::velocity_cutoff_hz, "differentiator H1, encoders -> q' [Hz]"),
+      choice("task_frame", &O::task_frame, {{"base", TaskFrame::kBase}, {"tool", TaskFrame::kTool}},
+             "orientation of the task axes at the TCP: base or tool"),
+      flag("compensate_jdot_qdot", &O::compensate_jdot_qdot, "subtract Lambda Jdot qdot from the task command (1/0)"),
+      scalar("nullspace_stiffness", &O::nullspace_stiffness, "posture stiffness [N m/rad]"),
+      scalar("nullspace_damping", &O::nullspace_damping, "posture damping [N m s/rad]"),
+  };
+  return rows;
 }
 
 const std::set<std::string>& taskSpaceParamKeys() {
-  static const std::set<std::string> keys = {"task_frame", "compensate_jdot_qdot", "velocity_cutoff_hz",
-                                             "nullspace_stiffness", "nullspace_damping"};
+  static const std::set<std::string> keys = paramKeys(taskSpaceParamRows());
   return keys;
 }
 
-std::vector<ParamInfo> taskSpaceParamInfos(const TaskSpaceOptions& d) {
-  return {
-      {"velocity_cutoff_hz", numberText(d.velocity_cutoff_hz), "differentiator H1, encoders -> q' [Hz]"},
-      {"task_frame", d.task_frame == TaskFrame::kBase ? "base" : "tool",
-       "orientation of the task axes at the TCP: base or tool"},
-      {"compensate_jdot_qdot", d.compensate_jdot_qdot ? "1" : "0", "subtract Lambda Jdot qdot from the task command (1/0)"},
-      {"nullspace_stiffness", numberText(d.nullspace_stiffness), "posture stiffness [N m/rad]"},
-      {"nullspace_damping", numberText(d.nullspace_damping), "posture damping [N m s/rad]"},
-  };
-}
+std::vector<ParamInfo> taskSpaceParamInfos(const TaskSpaceOptions& d) { return paramListing(taskSpaceParamRows(), d); }
 
 TaskSpaceOptions taskSpaceOptionsFrom(const Params& p, TaskSpaceOptions o) {
-  o.velocity_cutoff_hz = p.scalar("velocity_cutoff_hz", o.velocity_cutoff_hz);
-  o.compensate_jdot_qdot = p.scalar("compensate_jdot_qdot", o.compensate_jdot_qdot ? 1 : 0) != 0.0;
-  o.nullspace_stiffness = p.scalar("nullspace_stiffness", o.nullspace_stiffness);
-  o.nullspace_damping = p.scalar("nullspace_damping", o.nullspace_damping);
-  const std::string frame = p.string("task_frame", o.task_frame == TaskFrame::kBase ? "base" : "tool");
-  if (frame == "base")
-    o.task_frame = TaskFrame::kBase;
-  else if (frame == "tool")
-    o.task_frame = TaskFrame::kTool;
-  else
-    throw ConfigError("controller parameter 'task_frame': expected base or tool, got '" + frame + "'");
-  return o;
+  return readConfig(taskSpaceParamRows(), p, o);
 }
 
 namespace {

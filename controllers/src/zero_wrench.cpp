@@ -139,105 +139,106 @@ const Vector6& ZeroWrenchTaskLaw::step(const TaskState& s) noexcept {
 
 namespace {
 
-const std::set<std::string> kKnownParams = {
-    "kp", "kd", "roles", "feed", "hold_stiffness", "hold_damping", "rate", "rate_gain", "rate_limit",
-    "q_cutoff_hz", "velocity_cutoff_hz",
-    "accel_cutoff_hz", "fdot_cutoff_hz", "wrench_sign", "pd_sign", "observer_sign", "observer_feedback"};
-
-// Reads a per-axis vector: 6 values, or one value per regulated axis (in axis order).
-Vector6 axisVector(const Params& p, const std::string& key, const Vector6& fallback, const ZeroWrenchConfig& c,
-                   bool regulated_only) {
-  std::vector<double> v = p.vector(key, {});
-  if (v.empty()) return fallback;
-  int n_reg = 0;
-  for (auto r : c.roles) n_reg += r == AxisRole::kRegulate;
-  Vector6 out = fallback;
-  if (v.size() == 6) {
-    for (int i = 0; i < 6; ++i) out(i) = v[i];
-  } else if (regulated_only && static_cast<int>(v.size()) == n_reg) {
-    int k = 0;
-    for (int i = 0; i < 6; ++i)
-      if (c.roles[i] == AxisRole::kRegulate) out(i) = v[k++];
-  } else {
-    throw ConfigError("controller parameter '" + key + "': expected 6 values" +
-                      (regulated_only ? " or one per regulated axis (" + std::to_string(n_reg) + ")" : std::string()) +
-                      ", got " + std::to_string(v.size()));
+const char* roleName(AxisRole r) {
+  switch (r) {
+    case AxisRole::kRegulate: return "regulate";
+    case AxisRole::kFeed: return "feed";
+    case AxisRole::kHold: return "hold";
+    case AxisRole::kRate: return "rate";
   }
-  return out;
+  return "?";
 }
 
-ZeroWrenchConfig configFrom(const Params& p, ZeroWrenchConfig c) {
-  const std::string roles = p.string("roles", "");
-  if (!roles.empty()) {
-    std::array<AxisRole, 6> r{};
-    std::size_t start = 0;
-    for (int i = 0; i < 6; ++i) {
-      const std::size_t end = roles.find(',', start);
-      if ((end == std::string::npos) != (i == 5))
-        throw ConfigError("controller parameter 'roles': expected 6 comma-separated roles, got '" + roles + "'");
-      r[i] = parseAxisRole(roles.substr(start, end == std::string::npos ? std::string::npos : end - start),
-                           "roles[" + std::to_string(i) + "]");
-      start = end + 1;
-    }
-    c.roles = r;
-  }
-  c.kp = axisVector(p, "kp", c.kp, c, true);
-  c.kd = axisVector(p, "kd", c.kd, c, true);
-  c.feed = axisVector(p, "feed", c.feed, c, false);
-  c.hold_stiffness = axisVector(p, "hold_stiffness", c.hold_stiffness, c, false);
-  c.hold_damping = axisVector(p, "hold_damping", c.hold_damping, c, false);
-  c.rate = axisVector(p, "rate", c.rate, c, false);
-  c.rate_gain = axisVector(p, "rate_gain", c.rate_gain, c, false);
-  c.rate_limit = axisVector(p, "rate_limit", c.rate_limit, c, false);
-  c.q_cutoff_hz = p.scalar("q_cutoff_hz", c.q_cutoff_hz);
-  c.velocity_cutoff_hz = p.scalar("velocity_cutoff_hz", c.velocity_cutoff_hz);
-  c.accel_cutoff_hz = p.scalar("accel_cutoff_hz", c.accel_cutoff_hz);
-  c.fdot_cutoff_hz = p.scalar("fdot_cutoff_hz", c.fdot_cutoff_hz);
-  // wrench_sign sets both readings; pd_sign and observer_sign then set either one.
-  if (p.has("wrench_sign")) {
-    c.pd_sign = c.observer_sign = p.scalar("wrench_sign", 1.0);
-    if (c.pd_sign != 1.0 && c.pd_sign != -1.0)
-      throw ConfigError("controller parameter 'wrench_sign': must be +1 or -1, got " + numberText(c.pd_sign));
-  }
-  c.pd_sign = p.scalar("pd_sign", c.pd_sign);
-  c.observer_sign = p.scalar("observer_sign", c.observer_sign);
-  c.observer_feedback = p.scalar("observer_feedback", c.observer_feedback ? 1 : 0) != 0.0;
-  return c;
+using C = ZeroWrenchConfig;
+
+ParamRow<C> rolesRow() {
+  return {"roles", "role of each task axis Fx,Fy,Fz,Tx,Ty,Tz",
+          [](const C& c) {
+            std::string t;
+            for (int i = 0; i < 6; ++i) t += std::string(i ? "," : "") + roleName(c.roles[i]);
+            return t;
+          },
+          [](const Params& p, C& c) {
+            const std::string roles = p.string("roles", "");
+            if (roles.empty()) return;
+            std::size_t start = 0;
+            for (int i = 0; i < 6; ++i) {
+              const std::size_t end = roles.find(',', start);
+              if ((end == std::string::npos) != (i == 5))
+                throw ConfigError("controller parameter 'roles': expected 6 comma-separated roles, got '" + roles + "'");
+              c.roles[i] = parseAxisRole(roles.substr(start, end == std::string::npos ? std::string::npos : end - start),
+                                         "roles[" + std::to_string(i) + "]");
+              start = end + 1;
+            }
+          }};
 }
 
-std::vector<ParamInfo> paramInfos(const ZeroWrenchConfig& c) {
-  const auto v6 = axisText;
-  const auto num = numberText;
-  return {
-      {"roles", "regulate,regulate,feed,regulate,regulate,hold", "role of each task axis Fx,Fy,Fz,Tx,Ty,Tz"},
-      {"kp", v6(c.kp), "K_P [-]: 6 values or one per regulated axis"},
-      {"kd", v6(c.kd), "K_D [s]: 6 values or one per regulated axis"},
-      {"feed", v6(c.feed), "constant wrench on feed axes [N, N m]"},
-      {"hold_stiffness", v6(c.hold_stiffness), "stiffness on hold axes [N/m, N m/rad]"},
-      {"hold_damping", v6(c.hold_damping), "damping on hold axes [N s/m, N m s/rad]"},
-      {"rate", v6(c.rate), "commanded velocity on rate axes [m/s, rad/s]"},
-      {"rate_gain", v6(c.rate_gain), "velocity gain on rate axes [N s/m, N m s/rad]"},
-      {"rate_limit", v6(c.rate_limit), "wrench limit on rate axes [N, N m] (a torque clutch)"},
-      {"q_cutoff_hz", num(c.q_cutoff_hz), "observer filter Q(s) [Hz]"},
-      {"velocity_cutoff_hz", num(c.velocity_cutoff_hz), "first differentiator H1, encoders -> q' [Hz]"},
-      {"accel_cutoff_hz", num(c.accel_cutoff_hz), "second differentiator H2, x' -> x'' [Hz]"},
-      {"fdot_cutoff_hz", num(c.fdot_cutoff_hz), "differentiator of F_ext [Hz]"},
-      {"wrench_sign", "1", "sets pd_sign and observer_sign together"},
-      {"pd_sign", "1", "F_ext as the PD reads it: +1 the environment's wrench on the robot, -1 the robot's on it"},
-      {"observer_sign", "1", "F_ext as the observers read it (+1 or -1, as pd_sign)"},
-      {"observer_feedback", "1", "subtract the observer estimate (1) or only estimate it (0)"},
-  };
+// A gain on the regulated axes: 6 values, or one per regulated axis in axis
+// order (the roles are read first).
+ParamRow<C> regulatedAxis(const std::string& key, Vector6 C::*member, const std::string& description) {
+  return {key, description, [member](const C& c) { return axisText(c.*member); },
+          [key, member](const Params& p, C& c) {
+            const std::vector<double> v = p.vector(key, {});
+            if (v.empty()) return;
+            int n_reg = 0;
+            for (auto r : c.roles) n_reg += r == AxisRole::kRegulate;
+            if (v.size() == 6) {
+              for (int i = 0; i < 6; ++i) (c.*member)(i) = v[i];
+            } else if (static_cast<int>(v.size()) == n_reg) {
+              int k = 0;
+              for (int i = 0; i < 6; ++i)
+                if (c.roles[i] == AxisRole::kRegulate) (c.*member)(i) = v[k++];
+            } else {
+              throw ConfigError("controller parameter '" + key + "': expected 6 values or one per regulated axis (" +
+                                std::to_string(n_reg) + "), got " + std::to_string(v.size()));
+            }
+          }};
+}
+
+// wrench_sign sets both readings; pd_sign and observer_sign (read after it) then set either one.
+ParamRow<C> wrenchSignRow() {
+  return {"wrench_sign", "sets pd_sign and observer_sign together", [](const C&) { return std::string("1"); },
+          [](const Params& p, C& c) {
+            if (!p.has("wrench_sign")) return;
+            c.pd_sign = c.observer_sign = p.scalar("wrench_sign", 1.0);
+            if (c.pd_sign != 1.0 && c.pd_sign != -1.0)
+              throw ConfigError("controller parameter 'wrench_sign': must be +1 or -1, got " + numberText(c.pd_sign));
+          }};
 }
 
 TaskLawInfo zeroWrenchLaw(const std::string& name, const std::string& description, const ZeroWrenchConfig& base) {
-  return {name, description, paramInfos(base), kKnownParams,
-          [base](const Params& p, double period_s) -> std::unique_ptr<TaskSpaceLaw> {
-            return std::make_unique<ZeroWrenchTaskLaw>(configFrom(p, base), period_s);
-          },
-          TaskSpaceOptions{}};
+  return makeLawInfo<ZeroWrenchConfig, ZeroWrenchTaskLaw>(name, description, base, zeroWrenchParamRows());
 }
 
 }  // namespace
+
+const ParamRows<ZeroWrenchConfig>& zeroWrenchParamRows() {
+  static const ParamRows<C> rows = {
+      rolesRow(),
+      regulatedAxis("kp", &C::kp, "K_P [-]: 6 values or one per regulated axis"),
+      regulatedAxis("kd", &C::kd, "K_D [s]: 6 values or one per regulated axis"),
+      axis("feed", &C::feed, "constant wrench on feed axes [N, N m]"),
+      axis("hold_stiffness", &C::hold_stiffness, "stiffness on hold axes [N/m, N m/rad]"),
+      axis("hold_damping", &C::hold_damping, "damping on hold axes [N s/m, N m s/rad]"),
+      axis("rate", &C::rate, "commanded velocity on rate axes [m/s, rad/s]"),
+      axis("rate_gain", &C::rate_gain, "velocity gain on rate axes [N s/m, N m s/rad]"),
+      axis("rate_limit", &C::rate_limit, "wrench limit on rate axes [N, N m] (a torque clutch)"),
+      scalar("q_cutoff_hz", &C::q_cutoff_hz, "observer filter Q(s) [Hz]"),
+      scalar("velocity_cutoff_hz", &C::velocity_cutoff_hz, "first differentiator H1, encoders -> q' [Hz]"),
+      scalar("accel_cutoff_hz", &C::accel_cutoff_hz, "second differentiator H2, x' -> x'' [Hz]"),
+      scalar("fdot_cutoff_hz", &C::fdot_cutoff_hz, "differentiator of F_ext [Hz]"),
+      wrenchSignRow(),
+      scalar("pd_sign", &C::pd_sign,
+             "F_ext as the PD reads it: +1 the environment's wrench on the robot, -1 the robot's on it"),
+      scalar("observer_sign", &C::observer_sign, "F_ext as the observers read it (+1 or -1, as pd_sign)"),
+      flag("observer_feedback", &C::observer_feedback, "subtract the observer estimate (1) or only estimate it (0)"),
+  };
+  return rows;
+}
+
+ZeroWrenchConfig zeroWrenchConfigFrom(const Params& p, ZeroWrenchConfig c) {
+  return readConfig(zeroWrenchParamRows(), p, c);
+}
 
 namespace builtin {
 

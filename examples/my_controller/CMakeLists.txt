@@ -1,6 +1,7 @@
 # A controller of one's own, built against an installed fitbench:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=/path/to/fitbench/prefix && cmake --build build
-#   ./build/my_fitbench run my_suite.yaml
+#   fitbench --plugin build/libmy_plugin.so run my_suite.yaml   (the installed fitbench)
+#   ./build/my_fitbench run my_suite.yaml                       (a program of one's own)
 cmake_minimum_required(VERSION 3.22)
 project(my_controller LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -11,6 +12,12 @@ endif()
 
 # The controller needs the controllers component only: Eigen, KDL, urdfdom; no Bullet.
 find_package(fitbench 0.1 REQUIRED COMPONENTS controllers)
+
+# The plugin: the law and its registration, linked to nothing (the fitbench
+# executable provides fitbench's symbols when it loads it).
+add_library(my_plugin MODULE plugin.cpp my_controller.cpp)
+target_link_libraries(my_plugin PRIVATE fitbench::plugin)
+
 add_library(my_controller my_controller.cpp)
 target_link_libraries(my_controller PUBLIC fitbench::controllers)
 

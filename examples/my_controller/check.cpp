@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   namespace fc = fitbench::controllers;
-  my::registerControllers();
+  my::registerControllers(fitbench::controllers::ControllerRegistry::instance());
   auto model = std::make_shared<const fc::RobotModel>(fc::RobotModel::fromUrdfFile(argv[1]));
   auto ctrl = fc::ControllerRegistry::instance().create("ramped_feed", {}, model, 1e-3);
   fc::ControllerInput in;

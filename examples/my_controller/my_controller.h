@@ -17,7 +17,7 @@ struct RampedFeedConfig {
 
 class RampedFeedLaw final : public fitbench::controllers::TaskSpaceLaw {
  public:
-  explicit RampedFeedLaw(const RampedFeedConfig& c) : cfg_(c) {}
+  explicit RampedFeedLaw(const RampedFeedConfig& c);  // throws ConfigError
   void reset(const fitbench::controllers::TaskState&) override {}
   const fitbench::Vector6& step(const fitbench::controllers::TaskState& s) noexcept override;
   const fitbench::Vector6& sourceWrench() const override { return feed_now_; }
@@ -28,7 +28,9 @@ class RampedFeedLaw final : public fitbench::controllers::TaskSpaceLaw {
   fitbench::Vector6 feed_now_ = fitbench::Vector6::Zero();
 };
 
-// Adds "ramped_feed" to fitbench's controller registry.
-void registerControllers();
+// Adds "ramped_feed" to a controller registry: fitbench's own
+// (ControllerRegistry::instance(), in a program of one's own) or the one a plugin
+// is handed (plugin.cpp).
+void registerControllers(fitbench::controllers::ControllerRegistry& registry);
 
 }  // namespace my

@@ -6,6 +6,6 @@
 #include "my_controller.h"
 
 int main(int argc, char** argv) {
-  my::registerControllers();
+  my::registerControllers(fitbench::controllers::ControllerRegistry::instance());
   return fitbench::cli::runMain(argc, argv);
 }

@@ -2,6 +2,7 @@
 // defining property, measured from the motion it produces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -382,6 +383,12 @@ TEST(OneRegistry, TdpcWrapsALawAddedFromOutsideAndNotItself) {
   auto a = reg.create("tdpc", wrapped, model(), 1e-3);
   auto b = reg.create("test_hold_still", plain, model(), 1e-3);
   expectSameTorques(*a, *b, 200, "test_hold_still");
+  // The wrapped law's code is the wrapper's episode's code too (its key re-runs with it).
+  EXPECT_NE(reg.codeIdentity("tdpc", wrapped).find(programIdentity()), std::string::npos);
+  Params builtin_inner;
+  builtin_inner.setString("inner", "impedance");
+  EXPECT_EQ(reg.codeIdentity("tdpc", builtin_inner), "fitbench");
+  EXPECT_EQ(reg.codeIdentity("tdpc", {}), "fitbench");
   auto message = [&](const std::string& inner) {
     Params p;
     p.setString("inner", inner);
@@ -397,6 +404,89 @@ TEST(OneRegistry, TdpcWrapsALawAddedFromOutsideAndNotItself) {
   EXPECT_NE(unknown.find("unknown task-space law 'no_such_law'"), std::string::npos) << unknown;
   for (const char* known : {"dwdob", "impedance", "test_hold_still"})
     EXPECT_NE(unknown.find(known), std::string::npos) << unknown;
+}
+
+// A law that extends a zoo law by its rows: the paper's PD plus task-space damping.
+struct PdDampingConfig {
+  ZeroWrenchConfig zw;
+  Vector6 damping = Vector6::Zero();
+};
+class PdDampingLaw final : public TaskSpaceLaw {
+ public:
+  PdDampingLaw(const PdDampingConfig& c, double T) : zw_(c.zw, T), damping_(c.damping) {}
+  void reset(const TaskState& s) override { zw_.reset(s); }
+  const Vector6& step(const TaskState& s) noexcept override {
+    F_ = zw_.step(s) - damping_.cwiseProduct(s.xdot_K);
+    return F_;
+  }
+
+ private:
+  ZeroWrenchTaskLaw zw_;
+  Vector6 damping_;
+  Vector6 F_ = Vector6::Zero();
+};
+
+TEST(ParamRows, ALawExtendingAZooLawNamesEachParameterOnce) {
+  ParamRows<PdDampingConfig> rows = nested(&PdDampingConfig::zw, zeroWrenchParamRows());
+  rows.push_back(axis("damping", &PdDampingConfig::damping, "task damping [N s/m, N m s/rad]", true));
+  auto& reg = ControllerRegistry::instance();
+  if (!reg.findLaw("test_pd_damping"))
+    reg.addLaw(makeLawInfo<PdDampingConfig, PdDampingLaw>("test_pd_damping", "PD + damping (test)", {}, rows));
+  const ControllerInfo* mine = reg.find("test_pd_damping");
+  const ControllerInfo* pd = reg.find("pd_l");
+  ASSERT_NE(mine, nullptr);
+  // The zoo law's listing, row for row, then the new row; no name twice.
+  std::set<std::string> names;
+  for (const auto& p : mine->params) EXPECT_TRUE(names.insert(p.name).second) << p.name;
+  for (const auto& p : pd->params) {
+    auto it = std::find_if(mine->params.begin(), mine->params.end(), [&](const ParamInfo& q) { return q.name == p.name; });
+    ASSERT_NE(it, mine->params.end()) << p.name;
+    EXPECT_EQ(it->default_value, p.default_value) << p.name;
+  }
+  EXPECT_TRUE(names.count("damping"));
+  // Read through the nested rows in order: the roles first, then a gain per regulated axis.
+  Params p;
+  p.setString("roles", "regulate,regulate,feed,hold,hold,hold");
+  p.set("kp", std::vector<double>{0.3, 0.2});
+  const ZeroWrenchConfig zw = zeroWrenchConfigFrom(p, {});
+  EXPECT_EQ(zw.kp(0), 0.3);
+  EXPECT_EQ(zw.kp(1), 0.2);
+  EXPECT_EQ(zw.kp(3), ZeroWrenchConfig{}.kp(3));
+  // With no damping it is the zoo law; with damping it is not.
+  Params gains;
+  gains.set("kp", std::vector<double>{0.2, 0.2, 0, 1, 1, 0});
+  auto a = reg.create("test_pd_damping", gains, model(), 1e-3);
+  auto b = reg.create("pd_l", gains, model(), 1e-3);
+  expectSameTorques(*a, *b, 200, "test_pd_damping");
+  Params damped = gains;
+  damped.set("damping", std::vector<double>{50, 50, 0, 2, 2, 0});
+  auto c = reg.create("test_pd_damping", damped, model(), 1e-3);
+  c->reset(inputAt(0));
+  b->reset(inputAt(0));
+  double largest_difference = 0;
+  for (int k = 1; k < 200; ++k) {
+    Vector7 tc, tb;
+    c->update(inputAt(k), tc);
+    b->update(inputAt(k), tb);
+    largest_difference = std::max(largest_difference, (tc - tb).cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(largest_difference, 1e-6);
+  // And tdpc wraps it with its parameters passed through.
+  Params wrapped = gains;
+  wrapped.setString("inner", "test_pd_damping");
+  wrapped.set("damping", std::vector<double>{50, 50, 0, 2, 2, 0});
+  EXPECT_NO_THROW(reg.create("tdpc", wrapped, model(), 1e-3));
+  Params typo;
+  typo.set("dampnig", 1.0);
+  try {
+    reg.create("test_pd_damping", typo, model(), 1e-3);
+    ADD_FAILURE() << "a typo passed";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'dampnig'"), std::string::npos) << e.what();
+  }
+  Params negative;
+  negative.set("damping", std::vector<double>{1, 1, 1, -1, 1, 1});
+  EXPECT_THROW(reg.create("test_pd_damping", negative, model(), 1e-3), ConfigError);
 }
 
 TEST(TaskLaws, BadValuesAreRejectedNamingTheField) {

@@ -72,4 +72,56 @@ cmake --build "$work/full" >/dev/null || fail "rebuild with a changed default fa
 again=$(cd "$work" && "$my" run "$src/examples/my_controller/my_suite.yaml" --db "$work/my.db" 2>&1 >/dev/null)
 grep -q "4 already stored (0 relabelled), 2 to run" <<<"$again" ||
   fail "the rebuilt law with a changed default did not re-run (alone): $again"
-echo "install_test: passed (prefix moved after install; example built, ranked, rebuilt and re-run)"
+# A plugin built against the installed package (examples/pd_damping: the paper's
+# PD plus damping, its rows the zoo law's plus one), loaded by the installed
+# fitbench: run alone and wrapped by tdpc, swept over a parameter list and over
+# drawn starts, on the leaderboard, reported and replayed; rebuilt, it re-runs.
+cp -r "$src/examples/pd_damping" "$work/pd_damping"
+rm -rf "$work/pd_damping/build"
+cmake -S "$work/pd_damping" -B "$work/plugin" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null ||
+  fail "configure (plugin) failed"
+cmake --build "$work/plugin" >/dev/null || fail "build (plugin) failed"
+so=$work/plugin/libpd_damping.so
+fb() { "$prefix/bin/fitbench" --plugin "$so" "$@"; }
+cat >"$work/plugin_suite.yaml" <<'YAML'
+name: plugin_suite
+defaults:
+  scene: peg_in_hole
+  time_limit_s: 0.1
+  settle_s: 0.02
+  misalign_rad: {uniform: [[-0.01, 0.01], [-0.01, 0.01]], n: 2, seed: 3}
+sweeps:
+  - {controller: pd_damping, group: exp1, trace: true, params: {damping: [[50, 50, 0, 2, 2, 0], [200, 200, 0, 5, 5, 0]]}}
+  - {controller: tdpc, params: {inner: pd_damping}}
+  - {controller: pd_l}
+YAML
+fb run "$work/plugin_suite.yaml" --db "$work/plugin.db" --quiet >/dev/null || fail "fitbench --plugin run failed"
+rows=$(fb export --db "$work/plugin.db" --suite plugin_suite --format csv | tail -n +2)
+count() { cut -d, -f9 <<<"$rows" | grep -cx "$1" || true; }
+[[ $(count pd_damping) == 4 && $(count tdpc) == 2 && $(count pd_l) == 2 ]] ||
+  fail "expected 4 pd_damping, 2 tdpc, 2 pd_l episodes: $(cut -d, -f9 <<<"$rows" | sort | uniq -c)"
+[[ $(cut -d, -f11,12 <<<"$rows" | sort -u | wc -l) == 2 ]] || fail "expected the 2 drawn starts: $rows"
+board=$(fb leaderboard --db "$work/plugin.db" --suite plugin_suite)
+for d in "damping=50,50,0,2,2,0" "damping=200,200,0,5,5,0"; do
+  grep -q "pd_damping.*$d" <<<"$board" || fail "no leaderboard row for pd_damping $d: $board"
+done
+grep -q "^| tdpc" <<<"$board" || fail "tdpc (around pd_damping) not on the leaderboard: $board"
+fb report --db "$work/plugin.db" --suite plugin_suite --out "$work/plugin_report" >/dev/null ||
+  fail "fitbench --plugin report failed"
+grep -q "pd_damping" "$work/plugin_report/report.md" || fail "the report does not name pd_damping"
+ls "$work/plugin_report"/*.html >/dev/null 2>&1 || fail "the report has no replays"
+key=$(grep ",pd_damping," <<<"$rows" | head -1 | cut -d, -f1)
+fb replay --db "$work/plugin.db" --key "$key" --out "$work/plugin_replay.html" >/dev/null || fail "replay failed"
+grep -q "const REPLAY = " "$work/plugin_replay.html" || fail "the plugin episode's replay has no data"
+# Without the plugin its episodes cannot be re-run: refused, exit 2, no output left.
+rc=0
+"$prefix/bin/fitbench" replay --db "$work/plugin.db" --key "$key" --out "$work/no_plugin.html" 2>"$work/err" || rc=$?
+[[ $rc == 2 ]] && grep -q "pd_damping" "$work/err" && [[ ! -e $work/no_plugin.html ]] ||
+  fail "a replay without the plugin: exit $rc, $(cat "$work/err")"
+# The plugin's build identity is in the key: rebuilt with another default, its
+# episodes (4, and tdpc's 2 around it) run again, pd_l's do not.
+sed -i 's/(Vector6() << 50, 50, 0, 2, 2, 0)/(Vector6() << 40, 40, 0, 2, 2, 0)/' "$work/pd_damping/pd_damping.cpp"
+cmake --build "$work/plugin" >/dev/null || fail "rebuild (plugin) failed"
+again=$(fb run "$work/plugin_suite.yaml" --db "$work/plugin.db" 2>&1 >/dev/null)
+grep -q "8 episodes, 2 already stored (0 relabelled), 6 to run" <<<"$again" || fail "the rebuilt plugin did not re-run: $again"
+echo "install_test: passed (prefix moved after install; example built, ranked, rebuilt and re-run; plugin run, wrapped, swept, reported, replayed)"

@@ -89,6 +89,8 @@ int leaderboard(const std::string& db, const std::string& suite);
 int history(const std::string& db, const std::string& suite, bool record, const std::string& json_out,
             const std::string& csv_out);
 int clearanceLeaderboard(const std::string& db, const std::string& suite, int bins);
+// Success per value of one swept key (pivotMarkdown); exit 2 naming the keys there are.
+int pivotLeaderboard(const std::string& db, const std::string& suite, const std::string& key);
 // Merges results databases into `out` (ResultsDb::merge); exit 1 on a conflict.
 int merge(const std::string& out, const std::vector<std::string>& inputs);
 int latency(const std::string& db, const std::string& suite);

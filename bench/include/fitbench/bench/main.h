@@ -4,7 +4,7 @@
 // next to the zoo (docs/controllers.md, "Adding a controller"):
 //
 //   int main(int argc, char** argv) {
-//     my::registerControllers();
+//     my::registerControllers(fitbench::controllers::ControllerRegistry::instance());
 //     return fitbench::cli::runMain(argc, argv);
 //   }
 //

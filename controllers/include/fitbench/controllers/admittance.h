@@ -43,4 +43,8 @@ class AdmittanceLaw final : public TaskSpaceLaw {
   Vector6 y_ = Vector6::Zero(), ydot_ = Vector6::Zero(), F_ = Vector6::Zero();
 };
 
+// The law's parameters (rows and reader over `c`), for a law that extends it.
+const ParamRows<AdmittanceConfig>& admittanceParamRows();
+AdmittanceConfig admittanceConfigFrom(const Params& p, AdmittanceConfig c);
+
 }  // namespace fitbench::controllers

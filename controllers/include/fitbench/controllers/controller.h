@@ -49,12 +49,6 @@ class Controller {
   virtual const Diagnostics* diagnostics() const { return nullptr; }
 };
 
-struct ParamInfo {
-  std::string name;
-  std::string default_value;  // as text, for listings
-  std::string description;    // with unit
-};
-
 using ControllerFactory =
     std::function<std::unique_ptr<Controller>(const Params&, std::shared_ptr<const RobotModel>, double period_s)>;
 
@@ -70,6 +64,25 @@ struct ControllerInfo {
   std::string code_identity;
 };
 
+// A controller from its configuration's parameter rows (params.h): the listing,
+// the accepted keys (others are refused, naming them) and the reader come from
+// `rows`; `make` builds the controller from the configuration read.
+template <class Config>
+ControllerInfo makeControllerInfo(
+    const std::string& name, const std::string& description, const Config& defaults, ParamRows<Config> rows,
+    std::function<std::unique_ptr<Controller>(const Config&, std::shared_ptr<const RobotModel>, double period_s)> make) {
+  ControllerInfo info;
+  info.name = name;
+  info.description = description;
+  info.params = paramListing(rows, defaults);
+  info.create = [name, defaults, rows = std::move(rows), make = std::move(make)](
+                    const Params& p, std::shared_ptr<const RobotModel> model, double period_s) {
+    p.rejectUnknown(paramKeys(rows), name);
+    return make(readConfig(rows, p, defaults), std::move(model), period_s);
+  };
+  return info;
+}
+
 // A hash of the running executable's bytes (hex): changes with every rebuild.
 const std::string& programIdentity();
 
@@ -79,7 +92,8 @@ const std::string& programIdentity();
 // records, so a changed default is a new configuration.
 std::vector<std::pair<std::string, std::string>> resolvedParams(const ControllerInfo& info, const Params& given);
 
-struct TaskLawInfo;  // task_space.h
+struct TaskLawInfo;   // task_space.h
+struct LoadedPlugin;  // plugin.h
 
 // Controllers by name, and the task-space laws among them. The built-in ones are
 // registered on first use. A user adds a whole controller with add({...}), or a
@@ -94,13 +108,19 @@ class ControllerRegistry {
   const TaskLawInfo* findLaw(const std::string& name) const;  // null unless added by addLaw
   std::vector<std::string> names() const;
   std::vector<std::string> lawNames() const;
+  // The code that runs `name` under `params`: its code_identity, and that of the
+  // law it wraps (an `inner` parameter naming a law) where either is not
+  // fitbench's own: "fitbench" when both are.
+  std::string codeIdentity(const std::string& name, const Params& params) const;
   // Throws ConfigError for an unknown name or a bad configuration.
   std::unique_ptr<Controller> create(const std::string& name, const Params& params,
                                      std::shared_ptr<const RobotModel> model, double period_s) const;
 
  private:
+  friend const LoadedPlugin& loadPlugin(const std::string& path);
   ControllerRegistry();
   std::vector<ControllerInfo> infos_;
+  std::string addition_identity_;  // while a plugin registers: its identity
   std::vector<std::shared_ptr<const TaskLawInfo>> laws_;
 };
 

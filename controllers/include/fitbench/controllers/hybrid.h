@@ -44,4 +44,8 @@ class HybridLaw final : public TaskSpaceLaw {
   Vector6 integral_ = Vector6::Zero(), F_ = Vector6::Zero(), source_ = Vector6::Zero();
 };
 
+// The law's parameters (rows and reader over `c`), for a law that extends it.
+const ParamRows<HybridConfig>& hybridParamRows();
+HybridConfig hybridConfigFrom(const Params& p, HybridConfig c);
+
 }  // namespace fitbench::controllers

@@ -36,10 +36,9 @@ class ImpedanceLaw final : public TaskSpaceLaw {
   Vector6 F_ = Vector6::Zero();
 };
 
-// The parameters shared by the laws built on an impedance (stiffness, damping,
-// feed): reads them over `c`, validates them, and lists them.
+// The parameters of the impedance (stiffness, damping, feed), for the laws built
+// on one (spiral_search, a user's): the rows, and the reader over `c`.
+const ParamRows<ImpedanceConfig>& impedanceParamRows();
 ImpedanceConfig impedanceConfigFrom(const Params& p, ImpedanceConfig c);
-std::vector<ParamInfo> impedanceParamInfos(const ImpedanceConfig& c);
-const std::set<std::string>& impedanceParamKeys();
 
 }  // namespace fitbench::controllers

@@ -3,6 +3,7 @@
 // error names the field. No YAML here: scenes and the CLI fill a Params.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "fitbench/common/input_error.h"
+#include "fitbench/common/types.h"
 
 namespace fitbench::controllers {
 
@@ -17,6 +19,13 @@ namespace fitbench::controllers {
 class ConfigError : public InputError {
  public:
   using InputError::InputError;
+};
+
+// One parameter as a listing shows it.
+struct ParamInfo {
+  std::string name;
+  std::string default_value;  // as text, for listings
+  std::string description;    // with unit
 };
 
 class Params {
@@ -44,5 +53,115 @@ class Params {
   std::map<std::string, std::vector<double>> numbers_;
   std::map<std::string, std::string> strings_;
 };
+
+// Readers of the common shapes: exactly 6 values (per task axis, Fx..Tz), or 1 or
+// 7 (per joint, one value for all), else the fallback; finite, and >= 0 where
+// asked. Errors name the key and the index.
+Vector6 axisParam(const Params& p, const std::string& key, const Vector6& fallback, bool non_negative);
+Vector7 jointParam(const Params& p, const std::string& key, const Vector7& fallback, bool non_negative,
+                   bool one_for_all = true);
+std::string numberText(double x);        // "%g": how listings write a number
+std::string axisText(const Vector6& v);  // "a,b,c,d,e,f"
+std::string jointText(const Vector7& v); // seven numbers, comma-separated
+
+// One parameter of a configuration struct, its name written once: the row lists
+// it (key, default as text, description with unit and source) and reads it over
+// a configuration. A law's rows give its listing, its accepted keys and its
+// reader (readConfig), so no name is spelled twice (makeLawInfo, task_space.h).
+template <class Config>
+struct ParamRow {
+  std::string key;
+  std::string description;
+  std::function<std::string(const Config&)> text;    // the value in a listing
+  std::function<void(const Params&, Config&)> read;  // ConfigError naming the key
+};
+template <class Config>
+using ParamRows = std::vector<ParamRow<Config>>;
+
+// Six values per task axis.
+template <class Config>
+ParamRow<Config> axis(const std::string& key, Vector6 Config::*member, const std::string& description,
+                      bool non_negative = false) {
+  return {key, description, [member](const Config& c) { return axisText(c.*member); },
+          [key, member, non_negative](const Params& p, Config& c) {
+            c.*member = axisParam(p, key, c.*member, non_negative);
+          }};
+}
+// Seven values per joint, or one for all of them (one_for_all).
+template <class Config>
+ParamRow<Config> joints(const std::string& key, Vector7 Config::*member, const std::string& description,
+                        bool non_negative = false, bool one_for_all = true) {
+  return {key, description, [member](const Config& c) { return jointText(c.*member); },
+          [key, member, non_negative, one_for_all](const Params& p, Config& c) {
+            c.*member = jointParam(p, key, c.*member, non_negative, one_for_all);
+          }};
+}
+template <class Config>
+ParamRow<Config> scalar(const std::string& key, double Config::*member, const std::string& description) {
+  return {key, description, [member](const Config& c) { return numberText(c.*member); },
+          [key, member](const Params& p, Config& c) { c.*member = p.scalar(key, c.*member); }};
+}
+// A switch written 1 or 0.
+template <class Config>
+ParamRow<Config> flag(const std::string& key, bool Config::*member, const std::string& description) {
+  return {key, description, [member](const Config& c) { return std::string(c.*member ? "1" : "0"); },
+          [key, member](const Params& p, Config& c) { c.*member = p.scalar(key, c.*member ? 1 : 0) != 0.0; }};
+}
+template <class Config>
+ParamRow<Config> text(const std::string& key, std::string Config::*member, const std::string& description) {
+  return {key, description, [member](const Config& c) { return c.*member; },
+          [key, member](const Params& p, Config& c) { c.*member = p.string(key, c.*member); }};
+}
+// One of named values; an unknown name lists the accepted ones.
+template <class Config, class Enum>
+ParamRow<Config> choice(const std::string& key, Enum Config::*member,
+                        const std::vector<std::pair<std::string, Enum>>& names, const std::string& description) {
+  auto nameOf = [names](Enum e) {
+    for (const auto& [n, v] : names)
+      if (v == e) return n;
+    return std::string("?");
+  };
+  return {key, description, [member, nameOf](const Config& c) { return nameOf(c.*member); },
+          [key, member, names, nameOf](const Params& p, Config& c) {
+            const std::string t = p.string(key, nameOf(c.*member));
+            std::string accepted;
+            for (const auto& [n, v] : names) {
+              if (n == t) {
+                c.*member = v;
+                return;
+              }
+              accepted += (accepted.empty() ? "" : " or ") + n;
+            }
+            throw ConfigError("controller parameter '" + key + "': expected " + accepted + ", got '" + t + "'");
+          }};
+}
+// The rows of a configuration held as a member of another (a law that extends a zoo law).
+template <class Outer, class Inner>
+ParamRows<Outer> nested(Inner Outer::*member, const ParamRows<Inner>& rows) {
+  ParamRows<Outer> out;
+  for (const auto& r : rows)
+    out.push_back({r.key, r.description, [member, t = r.text](const Outer& o) { return t(o.*member); },
+                   [member, rd = r.read](const Params& p, Outer& o) { rd(p, o.*member); }});
+  return out;
+}
+
+// Reads every row over `c`, in row order (a row may depend on one read before it).
+template <class Config>
+Config readConfig(const ParamRows<Config>& rows, const Params& p, Config c) {
+  for (const auto& r : rows) r.read(p, c);
+  return c;
+}
+template <class Config>
+std::vector<ParamInfo> paramListing(const ParamRows<Config>& rows, const Config& defaults) {
+  std::vector<ParamInfo> out;
+  for (const auto& r : rows) out.push_back({r.key, r.text(defaults), r.description});
+  return out;
+}
+template <class Config>
+std::set<std::string> paramKeys(const ParamRows<Config>& rows) {
+  std::set<std::string> k;
+  for (const auto& r : rows) k.insert(r.key);
+  return k;
+}
 
 }  // namespace fitbench::controllers

@@ -42,4 +42,8 @@ class SpiralSearchLaw final : public TaskSpaceLaw {
   Vector6 offset_ = Vector6::Zero();
 };
 
+// The law's parameters (rows and reader over `c`), for a law that extends it.
+const ParamRows<SpiralSearchConfig>& spiralSearchParamRows();
+SpiralSearchConfig spiralSearchConfigFrom(const Params& p, SpiralSearchConfig c);
+
 }  // namespace fitbench::controllers

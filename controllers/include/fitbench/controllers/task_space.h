@@ -23,6 +23,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "fitbench/controllers/controller.h"
@@ -94,8 +95,9 @@ struct TaskSpaceOptions {
   double nullspace_damping = 2.0;     // D₀ [N m s/rad]
 };
 
-// Parameter keys the layer reads, and their listing; a law's factory merges them
-// with its own (each law rejects what neither knows).
+// The parameters the layer reads, their keys and their listing; a law's factory
+// merges them with its own (each law rejects what neither knows).
+const ParamRows<TaskSpaceOptions>& taskSpaceParamRows();
 const std::set<std::string>& taskSpaceParamKeys();
 std::vector<ParamInfo> taskSpaceParamInfos(const TaskSpaceOptions& defaults);
 TaskSpaceOptions taskSpaceOptionsFrom(const Params& p, TaskSpaceOptions defaults);  // throws ConfigError
@@ -167,15 +169,32 @@ struct TaskLawInfo {
 // parameters and the layer's; unknown keys are rejected naming them.
 ControllerInfo taskSpaceControllerInfo(const TaskLawInfo& law);
 
+// A law from its configuration's parameter rows (params.h): the listing (defaults
+// from `defaults`), the accepted keys, the reader and the factory all come from
+// `rows`, so each parameter is named once. Law is constructed from (Config,
+// period_s) or from (Config); its constructor validates (ConfigError).
+template <class Config, class Law>
+TaskLawInfo makeLawInfo(const std::string& name, const std::string& description, const Config& defaults,
+                        ParamRows<Config> rows, const TaskSpaceOptions& layer_defaults = {}) {
+  TaskLawInfo info;
+  info.name = name;
+  info.description = description;
+  info.params = paramListing(rows, defaults);
+  info.keys = paramKeys(rows);
+  info.layer_defaults = layer_defaults;
+  info.create = [defaults, rows = std::move(rows)](const Params& p, double period_s) -> std::unique_ptr<TaskSpaceLaw> {
+    const Config c = readConfig(rows, p, defaults);
+    if constexpr (std::is_constructible_v<Law, const Config&, double>)
+      return std::make_unique<Law>(c, period_s);
+    else
+      return std::make_unique<Law>(c);
+  };
+  return info;
+}
+
 // Small kinematic helpers of the layer, shared with the scripted driver.
 Matrix3 skew(const Vector3& r);
 // Rotation vector of R_ref R_actualᵀ (the orientation error, in the frame of both).
 Vector3 orientationError(const Matrix3& R_ref, const Matrix3& R_actual);
-
-// Parameter readers for laws: exactly 6 values (per task axis) or the fallback;
-// finite, and >= 0 where asked. Errors name the key and the index.
-Vector6 axisParam(const Params& p, const std::string& key, const Vector6& fallback, bool non_negative);
-std::string axisText(const Vector6& v);  // "a,b,c,d,e,f" for listings
-std::string numberText(double x);       // "%g"
 
 }  // namespace fitbench::controllers

@@ -103,4 +103,9 @@ class ZeroWrenchTaskLaw final : public TaskSpaceLaw {
 // Parses a role name ("regulate", "feed", "hold"); throws ConfigError naming `field`.
 AxisRole parseAxisRole(const std::string& text, const std::string& field);
 
+// The laws' parameters (rows and reader over `c`; the observer is the law's, not
+// a parameter), for a law that extends a zero-wrench law.
+const ParamRows<ZeroWrenchConfig>& zeroWrenchParamRows();
+ZeroWrenchConfig zeroWrenchConfigFrom(const Params& p, ZeroWrenchConfig c);
+
 }  // namespace fitbench::controllers
