@@ -4,7 +4,9 @@
 Usage:
   fitbench export --suite sensitivity > s.csv && outcome_table.py s.csv
       one row per group and scene-key override (or label), one column per
-      controller; a cell is the outcome and, for an e-stop or a success, when.
+      controller; a cell is the outcome and, for an e-stop or a success, when;
+      over several starts or replicas, the count of each outcome.
+  (`fitbench leaderboard --by KEY` pivots any swept key with intervals.)
   fitbench export --suite pd_sweep > p.csv && outcome_table.py p.csv --grid
       the PD sweep: one row per K_P, one column per K_D (from labels kpX_kdY).
 
@@ -27,6 +29,20 @@ def cell(r):
     return o
 
 
+def cells(rs):
+    """A cell over every episode in it (its starts and replicas): one episode as
+    cell(); several as the count of each outcome, successes first, with n."""
+    if len(rs) == 1:
+        return cell(rs[0])
+    counts = {}
+    for r in rs:
+        counts[r["outcome"]] = counts.get(r["outcome"], 0) + 1
+    ok = sum(r["success"] == "1" for r in rs)
+    parts = ["**%d/%d inserted**" % (ok, len(rs))] if ok else ["0/%d inserted" % len(rs)]
+    parts += ["%s %d" % (o, c) for o, c in sorted(counts.items()) if o != "inserted"]
+    return ", ".join(parts)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("csv")
@@ -45,14 +61,14 @@ def main():
             kp, kd = float(m.group(1)), float(m.group(2))
             kps.add(kp)
             kds.add(kd)
-            grid[(kp, kd)] = cell(r)
+            grid.setdefault((kp, kd), []).append(r)
         if not grid:
             sys.exit(f"{a.csv}: no labels of the form kpX_kdY")
         kds = sorted(kds)
         print("| K_P (forces; torques ×5) \\ K_D [s] (forces; torques ×6) | " + " | ".join("%g" % d for d in kds) + " |")
         print("|---|" + "---|" * len(kds))
         for kp in sorted(kps):
-            print("| %g | " % kp + " | ".join(grid.get((kp, d), "") for d in kds) + " |")
+            print("| %g | " % kp + " | ".join(cells(grid[(kp, d)]) if (kp, d) in grid else "" for d in kds) + " |")
         return
     table, keys, ctrls = {}, [], []
     for r in rows:
@@ -62,12 +78,12 @@ def main():
             keys.append(k)
         if r["controller"] not in ctrls:
             ctrls.append(r["controller"])
-        table[(k, r["controller"])] = cell(r)
+        table.setdefault((k, r["controller"]), []).append(r)
     ctrls.sort(key=lambda c: ORDER.index(c) if c in ORDER else len(ORDER))
     print("| group | setting | " + " | ".join(ctrls) + " |")
     print("|---|---|" + "---|" * len(ctrls))
     for k in keys:
-        print("| %s | %s | " % k + " | ".join(table.get((k, c), "") for c in ctrls) + " |")
+        print("| %s | %s | " % k + " | ".join(cells(table[(k, c)]) if (k, c) in table else "" for c in ctrls) + " |")
 
 
 if __name__ == "__main__":

@@ -264,61 +264,195 @@ def screw_figures(rows, out, figures):
              "engaged; the torque's first spike is the spin-up at the clutch limit)." % scene)
 
 
-def board(rows, worst=None):
-    groups = OrderedDict()
-    for r in sorted(rows, key=lambda r: (r["scene"], r["fit"], float(r["diameter_mm"]))):
-        groups.setdefault((r["scene"], r["fit"], r["diameter_mm"]), []).append(r)
-    tables = []
-    for (scene, fit, d), rs in groups.items():
-        lines = []
-        for c in controllers_in(rs):
-            mine = [r for r in rs if name(r) == c]
-            k = sum(r["success"] == "1" for r in mine)
-            lo, hi = wilson(k, len(mine))
-            f = sorted(float(r["peak_force_N"]) for r in mine)
-            t = sorted(float(r["peak_torque_Nm"]) for r in mine)
-            outcomes = defaultdict(int)
-            for r in mine:
-                outcomes[r["outcome"]] += 1
-            link = next((worst[r["key"]] for r in mine if worst and r["key"] in worst), "")
-            lines.append([c, str(len(mine)), "%.0f%% [%.0f–%.0f%%]" % (100 * k / len(mine), 100 * lo, 100 * hi),
-                          "%.1f / %.1f" % (f[len(f) // 2], f[-1]), "%.2f / %.2f" % (t[len(t) // 2], t[-1]),
-                          ", ".join("%s %d" % kv for kv in sorted(outcomes.items())), link])
-        tables.append(("%s, %s, %s mm" % (scene, fit, d), lines))
-    return tables
+def traced_group_figures(rows, out, figures):
+    """Every traced group: one column per controller variant, |F| and depth over
+    time, one line per start (its tilt and offset in the legend), the time axis
+    cut to where the action is: until every trace has settled (or ended), plus a
+    margin."""
+    groups = sorted({r["group"] or "(no group)" for r in rows if r["trace_path"]})
+    for g in groups:
+        runs = [r for r in rows if (r["group"] or "(no group)") == g and r["trace_path"]]
+        traced = [(r, read_trace(r["trace_path"])) for r in runs]
+        traced = [(r, t) for r, t in traced if t]
+        if not traced:
+            continue
+        variants = controllers_in([r for r, _ in traced])
+        t_end = max(activity_end(r, t) for r, t in traced)
+        t_end = min(t_end * 1.15 + 0.02, max(t["t_s"][-1] for _, t in traced))
+        fig, axes = plt.subplots(2, len(variants), figsize=(3.6 * len(variants) + 1, 6), sharex=True, sharey="row",
+                                 squeeze=False)
+        cmap = plt.get_cmap("tab10" if len(traced) <= 10 else "tab20")
+        for j, v in enumerate(variants):
+            mine = [(r, t) for r, t in traced if name(r) == v]
+            for k, (r, t) in enumerate(mine):
+                f = [math.sqrt(x * x + y * y + z * z) for x, y, z in zip(t["Fx_N"], t["Fy_N"], t["Fz_N"])]
+                label = "tilt (%.1f, %.1f) mrad: %s" % (1e3 * float(r["misalign_x_rad"]), 1e3 * float(r["misalign_y_rad"]),
+                                                         r["outcome"])
+                color = cmap(k % cmap.N)
+                axes[0][j].plot(t["t_s"], f, lw=0.9, color=color, label=label)
+                axes[1][j].plot(t["t_s"], [1e3 * d for d in t["depth_m"]], lw=0.9, color=color, label=label)
+            axes[0][j].set_title(v, fontsize=9)
+            axes[1][j].set_xlabel("time since the controller started [s]")
+            axes[1][j].legend(fontsize=6, loc="best")
+            axes[1][j].set_xlim(0, t_end)
+        axes[0][0].set_ylabel("|F| at the sensor [N]")
+        axes[1][0].set_ylabel("depth [mm]")
+        fname = "group_%s.png" % "".join(c if c.isalnum() else "_" for c in g)
+        save(fig, out, fname, figures,
+             "Group %s: |F| and depth per controller (one panel each), one line per start; time axis to %.2f s, "
+             "where the last trace settles or ends." % (g, t_end))
 
 
-HEAD = ["controller", "n", "success [95% CI]", "peak |F| median / worst [N]", "peak |T| median / worst [N m]",
-        "outcomes", "worst episode"]
+def activity_end(r, t):
+    """When a trace stops changing: the last time its |F| is more than 5 % of its
+    range from its final value, or its depth more than 1 % (at least 1 µm)."""
+    ts = t["t_s"]
+    f = [math.sqrt(x * x + y * y + z * z) for x, y, z in zip(t["Fx_N"], t["Fy_N"], t["Fz_N"])]
+    d = t["depth_m"]
+    tol_f = 0.05 * (max(f) - min(f)) + 1e-9
+    tol_d = max(0.01 * (max(d) - min(d)), 1e-6)
+    last = 0.0
+    for i in range(len(ts)):
+        if abs(f[i] - f[-1]) > tol_f or abs(d[i] - d[-1]) > tol_d:
+            last = ts[i]
+    return min(last, float(r["sim_time_s"]) if r.get("sim_time_s") else last)
 
 
-def cell_md(i, x):
-    return ("[replay](%s)" % x if x else "") if i == len(HEAD) - 1 else x.replace("|F|", "\\|F\\|").replace("|T|", "\\|T\\|")
+def read_csv(path):
+    if not path or not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
 
 
-def cell_html(i, x):
-    return ("<a href='%s'>replay</a>" % html.escape(x) if x else "") if i == len(HEAD) - 1 else html.escape(x)
+def success_chart(board_rows, out, figures):
+    """Per leaderboard table: every row's success rate with its 95 % interval (the
+    leaderboard's: Wilson, or stratified bootstrap with replicas) and its tie group."""
+    for table in OrderedDict((r["table"], 1) for r in board_rows):
+        mine = [r for r in board_rows if r["table"] == table]
+        fig, ax = plt.subplots(figsize=(8, 0.32 * len(mine) + 1.4))
+        for i, r in enumerate(mine):
+            rate, lo, hi = float(r["rate"]), float(r["ci_lo"]), float(r["ci_hi"])
+            ax.errorbar([rate], [i], xerr=[[max(0.0, rate - lo)], [max(0.0, hi - rate)]], fmt="o", color="C0", capsize=3)
+            ax.text(1.02, i, "%s  %s/%s" % (r["group"], r["successes"], r["n"]), va="center", fontsize=7,
+                    transform=ax.get_yaxis_transform())
+        ax.set_yticks(range(len(mine)))
+        ax.set_yticklabels([r["row"] for r in mine], fontsize=7)
+        ax.invert_yaxis()
+        ax.set_xlim(-0.02, 1.02)
+        ax.set_xlabel("success rate (bar: 95 % interval; right: tie group, successes/episodes)")
+        ax.set_title(table, fontsize=9)
+        fname = "success_%s.png" % "".join(c if c.isalnum() else "_" for c in table)
+        save(fig, out, fname, figures,
+             "%s: success of every leaderboard row with its 95 %% interval; rows sharing a letter do not differ "
+             "(Boschloo, Holm)." % table)
+
+
+def sweep_figures(swept, out, figures):
+    """Per table, variant and swept field (a configuration field that splits the
+    variant's rows): success with its interval and the depth fraction's median and
+    quartiles against the field's value."""
+    keys = OrderedDict(((r["table"], r["variant"], r["field"]), 1) for r in swept)
+    for table, variant, field in keys:
+        pts = [r for r in swept if (r["table"], r["variant"], r["field"]) == (table, variant, field)]
+        if len({r["value"] for r in pts}) < 2:
+            continue
+        try:
+            xs = [float(r["value"]) for r in pts]
+            numeric = True
+        except ValueError:
+            xs, numeric = list(range(len(pts))), False
+        order = sorted(range(len(pts)), key=lambda i: (xs[i], pts[i]["value"]))
+        pts = [pts[i] for i in order]
+        xs = [xs[i] for i in order] if numeric else list(range(len(pts)))
+        fig, (a, b) = plt.subplots(1, 2, figsize=(10, 3.8))
+        rate = [float(r["rate"]) for r in pts]
+        a.errorbar(xs, rate, yerr=[[max(0.0, x - float(r["ci_lo"])) for x, r in zip(rate, pts)],
+                                   [max(0.0, float(r["ci_hi"]) - x) for x, r in zip(rate, pts)]], fmt="o-", capsize=3)
+        q50 = [float(r["depth_q50"]) for r in pts]
+        b.errorbar(xs, q50, yerr=[[max(0.0, x - float(r["depth_q25"])) for x, r in zip(q50, pts)],
+                                  [max(0.0, float(r["depth_q75"]) - x) for x, r in zip(q50, pts)]], fmt="s-", capsize=3,
+                   color="C1")
+        for ax in (a, b):
+            ax.set_xlabel(field)
+            if not numeric:
+                ax.set_xticks(xs)
+                ax.set_xticklabels([r["value"] for r in pts], rotation=30, ha="right", fontsize=7)
+        a.set_ylabel("success rate (95 % interval)")
+        a.set_ylim(-0.05, 1.05)
+        b.set_ylabel("depth fraction: median (bar: q25-q75)")
+        a.set_title("%s: success against %s" % (variant, field), fontsize=9)
+        b.set_title("%s" % table, fontsize=9)
+        fname = "sweep_%s.png" % "".join(c if c.isalnum() else "_" for c in "%s_%s_%s" % (table, variant, field))
+        save(fig, out, fname, figures,
+             "%s, %s: success (with its interval) and the depth fraction against %s (%d values)."
+             % (table, variant, field, len(pts)))
+
+
+def md_to_html(text):
+    """The leaderboard's Markdown (headings, pipe tables, paragraphs) as HTML."""
+    h, rows = [], []
+
+    def cells(line):
+        parts, cur, esc = [], "", False
+        for ch in line.strip()[1:-1]:
+            if esc:
+                cur += ch
+                esc = False
+            elif ch == "\\":
+                esc = True
+            elif ch == "|":
+                parts.append(cur.strip())
+                cur = ""
+            else:
+                cur += ch
+        parts.append(cur.strip())
+        return parts
+
+    def flush():
+        if rows:
+            head, body = rows[0], [r for r in rows[2:]]
+            h.append("<table><tr>%s</tr>" % "".join("<th>%s</th>" % html.escape(c) for c in head))
+            h.extend("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(c) for c in r) for r in body)
+            h.append("</table>")
+            rows.clear()
+
+    for line in text.splitlines():
+        if line.startswith("|"):
+            rows.append(cells(line))
+            continue
+        flush()
+        if line.startswith("#"):
+            level = len(line) - len(line.lstrip("#"))
+            h.append("<h%d>%s</h%d>" % (level, html.escape(line.lstrip("#").strip()), level))
+        elif line.strip():
+            h.append("<p>%s</p>" % html.escape(line))
+    flush()
+    return "\n".join(h)
 
 
 def main():
     ap = argparse.ArgumentParser(description="fitbench's report: figures, report.md and report.html")
     ap.add_argument("episodes")
     ap.add_argument("out")
+    ap.add_argument("--board", help="the leaderboard's Markdown (the report's tables)")
+    ap.add_argument("--rows", help="the leaderboard's rows (CSV)")
+    ap.add_argument("--swept", help="the rows split by a configuration field, with its value (CSV)")
     ap.add_argument("--history", help="the nightly history (CSV)")
     ap.add_argument("--replays", help="key,file,role of the 3D replays written beside the report")
     a = ap.parse_args()
     src, out = a.episodes, a.out
     replays = {"traced": {}, "worst": {}}
-    if a.replays:
-        with open(a.replays, newline="") as f:
-            for r in csv.DictReader(f):
-                replays[r["role"]][r["key"]] = r["file"]
-    with open(src, newline="") as f:
-        rows = list(csv.DictReader(f))
+    for r in read_csv(a.replays):
+        replays[r["role"]][r["key"]] = r["file"]
+    rows = read_csv(src)
     if not rows:
         sys.exit("report.py: %s: no episodes" % src)
     os.makedirs(out, exist_ok=True)
     figures = []
+    success_chart(read_csv(a.rows), out, figures)
+    sweep_figures(read_csv(a.swept), out, figures)
+    traced_group_figures(rows, out, figures)
     exp1_figures(rows, out, figures)
     exp2_figures(rows, out, figures)
     clearance_figure(rows, out, figures)
@@ -326,12 +460,14 @@ def main():
     screw_figures(rows, out, figures)
     if a.history:
         history_figures(a.history, out, figures)
-    tables = board(rows, replays["worst"])
+    board_md = open(a.board).read() if a.board and os.path.exists(a.board) else ""
     versions = sorted({r["code_version"] for r in rows})
-    md = ["# fitbench report", "", "%d episodes from `%s`; code version %s." % (len(rows), src, ", ".join(versions)), ""]
-    for title, lines in tables:
-        md += ["## " + title, "", "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
-        md += ["| " + " | ".join(cell_md(i, x) for i, x in enumerate(l)) + " |" for l in lines]
+    md = ["# fitbench report", "", "%d episodes; code version %s." % (len(rows), ", ".join(versions)), "",
+          "## Leaderboard", "", board_md.rstrip(), ""]
+    worst = [(r, replays["worst"][r["key"]]) for r in rows if r["key"] in replays["worst"]]
+    if worst:
+        md += ["## Replays of each row's worst episode", ""]
+        md += ["- [%s on %s %s: %s](%s)" % (variant_name(r), r["scene"], r["fit"], r["outcome"], f) for r, f in worst]
         md.append("")
     traced = [(r, replays["traced"][r["key"]]) for r in rows if r["key"] in replays["traced"]]
     if traced:
@@ -339,31 +475,29 @@ def main():
         md += ["- [%s, %s, %s](%s)" % (variant_name(r), r["fit"], r["outcome"], f) for r, f in traced]
         md.append("")
     md += ["## Figures", ""]
-    for name, caption in figures:
-        md += ["![%s](%s)" % (caption, name), "", caption, ""]
+    for fname, caption in figures:
+        md += ["![%s](%s)" % (caption, fname), "", caption, ""]
     if not figures:
-        md.append("(no traced episodes: suites write traces for entries with `trace: true`)")
+        md.append("(no figures: suites write traces for entries with `trace: true`)")
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     h = ["<!doctype html><html><head><meta charset='utf-8'><title>fitbench report</title>",
-         "<style>body{font-family:sans-serif;max-width:60em;margin:auto}table{border-collapse:collapse}"
+         "<style>body{font-family:sans-serif;max-width:80em;margin:auto}table{border-collapse:collapse;font-size:80%}"
          "td,th{border:1px solid #999;padding:2px 6px}img{max-width:100%}</style></head><body>",
-         "<h1>fitbench report</h1><p>%d episodes; code version %s.</p>" % (len(rows), html.escape(", ".join(versions)))]
-    for title, lines in tables:
-        h.append("<h2>%s</h2><table><tr>%s</tr>" % (html.escape(title), "".join("<th>%s</th>" % html.escape(x) for x in HEAD)))
-        for l in lines:
-            h.append("<tr>%s</tr>" % "".join("<td>%s</td>" % cell_html(i, x) for i, x in enumerate(l)))
-        h.append("</table>")
-    if traced:
-        h.append("<h2>Replays of the traced episodes</h2><ul>%s</ul>" % "".join(
-            "<li><a href='%s'>%s, %s, %s</a></li>" % (html.escape(f), html.escape(variant_name(r)), html.escape(r["fit"]),
-                                                       html.escape(r["outcome"])) for r, f in traced))
+         "<h1>fitbench report</h1><p>%d episodes; code version %s.</p>" % (len(rows), html.escape(", ".join(versions))),
+         "<h2>Leaderboard</h2>", md_to_html(board_md)]
+    for title, items in (("Replays of each row's worst episode", worst), ("Replays of the traced episodes", traced)):
+        if items:
+            h.append("<h2>%s</h2><ul>%s</ul>" % (title, "".join(
+                "<li><a href='%s'>%s, %s, %s</a></li>" % (html.escape(f), html.escape(variant_name(r)),
+                                                           html.escape(r["fit"]), html.escape(r["outcome"]))
+                for r, f in items)))
     h.append("<h2>Figures</h2>")
-    for name, caption in figures:
-        with open(os.path.join(out, name), "rb") as f:
+    for fname, caption in figures:
+        with open(os.path.join(out, fname), "rb") as f:
             data = base64.b64encode(f.read()).decode()
         h.append("<figure><img alt='%s' src='data:image/png;base64,%s'><figcaption>%s</figcaption></figure>"
-                 % (html.escape(name), data, html.escape(caption)))
+                 % (html.escape(fname), data, html.escape(caption)))
     h.append("</body></html>")
     with open(os.path.join(out, "report.html"), "w") as f:
         f.write("\n".join(h) + "\n")

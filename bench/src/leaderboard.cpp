@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -30,9 +31,25 @@ Interval wilson(long k, long n, double z) {
 
 namespace {
 
+// A configuration value as text: numbers as listings write them, else flow YAML.
+std::string fieldText(const YAML::Node& n) {
+  if (n.IsScalar()) {
+    try {
+      if (n.Scalar().find_first_not_of("0123456789.eE+-") == std::string::npos) return numberText(n.as<double>(), 6);
+    } catch (const YAML::Exception&) {
+    }
+    return n.Scalar();
+  }
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return std::string(e.c_str());
+}
+
 // An episode's configuration fields besides its start and its variant's name
-// (flattened "field" -> value text), from its stored configuration JSON.
-std::map<std::string, std::string> configurationFields(const std::string& config_json) {
+// (flattened "field" -> value text), from its stored configuration JSON; without
+// `except` (a pivot's key: its bare or params.-prefixed name).
+std::map<std::string, std::string> configurationFields(const std::string& config_json, const std::string& except = "") {
+  const auto text = fieldText;
   static const std::set<std::string> skip = {"misalign_rad", "offset_m", "seed", "realization", "controller",
                                              "scene", "fit", "diameter_mm", "set", "params"};
   std::map<std::string, std::string> out;
@@ -43,18 +60,6 @@ std::map<std::string, std::string> configurationFields(const std::string& config
     return out;
   }
   if (!j.IsMap()) return out;
-  auto text = [](const YAML::Node& n) {
-    if (n.IsScalar()) {  // numbers as listings write them
-      try {
-        if (n.Scalar().find_first_not_of("0123456789.eE+-") == std::string::npos) return numberText(n.as<double>(), 6);
-      } catch (const YAML::Exception&) {
-      }
-      return n.Scalar();
-    }
-    YAML::Emitter e;
-    e << YAML::Flow << n;
-    return std::string(e.c_str());
-  };
   // A replica's index, stream and draw are its start, as the tilt is.
   static const std::set<std::string> skip_inner = {"perturbation.replica", "perturbation.seed", "perturbation.draw"};
   const bool resolved = static_cast<bool>(j["resolved_params"]);
@@ -69,16 +74,26 @@ std::map<std::string, std::string> configurationFields(const std::string& config
       out[k] = text(kv.second);
     }
   }
+  if (!except.empty()) {
+    out.erase(except);
+    if (except.rfind("params.", 0) == 0) out.erase(except.substr(7));
+  }
   return out;
 }
 
 // Splits a variant's episodes by configuration; each part named by the fields
 // that differ among the parts (none when there is one part).
-std::vector<std::pair<std::string, std::vector<const StoredEpisode*>>> splitByConfiguration(
-    const std::vector<const StoredEpisode*>& eps) {
+struct ConfigurationPart {
+  std::string name;  // "k=v, ..." of the fields that differ among the parts ("" if one part)
+  std::vector<const StoredEpisode*> members;
+  std::map<std::string, std::string> differing;  // those fields, with this part's values
+};
+
+std::vector<ConfigurationPart> splitByConfiguration(const std::vector<const StoredEpisode*>& eps,
+                                                    const std::string& except = "") {
   std::map<std::map<std::string, std::string>, std::vector<const StoredEpisode*>> parts;
-  for (const auto* e : eps) parts[configurationFields(e->config_json)].push_back(e);
-  if (parts.size() == 1) return {{"", eps}};
+  for (const auto* e : eps) parts[configurationFields(e->config_json, except)].push_back(e);
+  if (parts.size() == 1) return {{"", eps, {}}};
   std::set<std::string> differ;
   for (auto a = parts.begin(); a != parts.end(); ++a)
     for (auto b = std::next(a); b != parts.end(); ++b) {
@@ -90,14 +105,16 @@ std::vector<std::pair<std::string, std::vector<const StoredEpisode*>>> splitByCo
         if (ia == a->first.end() || ib == b->first.end() || ia->second != ib->second) differ.insert(k);
       }
     }
-  std::vector<std::pair<std::string, std::vector<const StoredEpisode*>>> out;
+  std::vector<ConfigurationPart> out;
   for (const auto& [fields, members] : parts) {
-    std::string name;
+    ConfigurationPart part{"", members, {}};
     for (const auto& k : differ) {
       const auto it = fields.find(k);
-      name += (name.empty() ? "" : ", ") + k + "=" + (it == fields.end() ? "(none)" : it->second);
+      const std::string v = it == fields.end() ? "(none)" : it->second;
+      part.name += (part.name.empty() ? "" : ", ") + k + "=" + v;
+      part.differing[k] = v;
     }
-    out.emplace_back(name, members);
+    out.push_back(std::move(part));
   }
   return out;
 }
@@ -135,6 +152,32 @@ std::string startOf(const StoredEpisode& e) {
 
 using Group = BoardGroup;
 
+// The wrench limit of an episode's rules (its configuration), else the paper's.
+double ruleOf(const StoredEpisode& e, const char* name, double fallback) {
+  try {
+    const YAML::Node j = YAML::Load(e.config_json);
+    if (j["rules"] && j["rules"][name]) return j["rules"][name].as<double>();
+  } catch (const YAML::Exception&) {
+  }
+  return fallback;
+}
+
+}  // namespace
+
+std::string outcomeLabel(const StoredEpisode& e) {
+  if (e.outcome != "estop") return e.outcome;
+  // The reason reads "t=... s: |F| = X N, |T| = Y N m[ through ...]".
+  double f = NAN, t = NAN;
+  const auto fp = e.reason.find("|F| = "), tp = e.reason.find("|T| = ");
+  if (fp != std::string::npos) f = std::strtod(e.reason.c_str() + fp + 6, nullptr);
+  if (tp != std::string::npos) t = std::strtod(e.reason.c_str() + tp + 6, nullptr);
+  if (!std::isfinite(f) || !std::isfinite(t)) return "estop";
+  const bool over_f = f > ruleOf(e, "estop_force_N", 90.0), over_t = t > ruleOf(e, "estop_torque_Nm", 5.0);
+  return over_f && over_t ? "estop(F+T)" : over_f ? "estop(F)" : over_t ? "estop(T)" : "estop";
+}
+
+namespace {
+
 // Every row of every table with its episodes, in leaderboard order.
 std::vector<Group> boardGroups(const std::vector<StoredEpisode>& rows) {
   using Key = std::tuple<std::string, std::string, double, std::string>;
@@ -142,9 +185,12 @@ std::vector<Group> boardGroups(const std::vector<StoredEpisode>& rows) {
   for (const auto& r : rows) variants[{r.scene, r.fit, r.diameter_mm, r.variant()}].push_back(&r);
   std::vector<Group> out;
   for (const auto& [key, all] : variants)
-    for (auto& [difference, eps] : splitByConfiguration(all)) {
+    for (auto& part : splitByConfiguration(all)) {
+      const std::string& difference = part.name;
       Group g;
-      g.episodes = std::move(eps);
+      g.episodes = std::move(part.members);
+      g.variant = std::get<3>(key);
+      g.differing = std::move(part.differing);
       BoardRow& b = g.row;
       std::tie(b.scene, b.fit, b.diameter_mm, b.controller) = key;
       if (!difference.empty()) b.controller += " {" + difference + "}";
@@ -167,7 +213,7 @@ std::vector<Group> boardGroups(const std::vector<StoredEpisode>& rows) {
         depth.push_back(e->metric("depth_fraction"));
         if (e->metrics.count("time_to_depth_50_s") && e->metric("time_to_depth_50_s") >= 0)
           half.push_back(e->metric("time_to_depth_50_s"));
-        ++outcomes[e->outcome];
+        ++outcomes[outcomeLabel(*e)];
         by_start[startOf(*e)].push_back(e);
       }
       b.success_rate = static_cast<double>(b.successes) / b.n;
@@ -406,6 +452,122 @@ std::vector<ClearanceRow> clearanceBoard(const std::vector<StoredEpisode>& rows,
     out.push_back(std::move(row));
   }
   return out;
+}
+
+namespace {
+
+// Every field a pivot can take from an episode, values as text.
+std::map<std::string, std::string> pivotFields(const StoredEpisode& e) {
+  std::map<std::string, std::string> f = configurationFields(e.config_json);
+  f["fit"] = e.fit;
+  f["diameter_mm"] = numberText(e.diameter_mm, 6);
+  f["realization"] = e.realization;
+  f["seed"] = std::to_string(e.seed);
+  try {
+    const YAML::Node j = YAML::Load(e.config_json);
+    for (const char* k : {"misalign_rad", "offset_m"})
+      if (j[k]) f[k] = fieldText(j[k]);
+    if (j["resolved_params"] && j["resolved_params"].IsMap())
+      for (const auto& kv : j["resolved_params"]) f["params." + kv.first.Scalar()] = fieldText(kv.second);
+    if (j["set"] && j["set"].IsSequence())
+      for (const auto& o : j["set"])
+        if (o.IsSequence() && o.size() == 2) f[o[0].Scalar()] = o[1].Scalar();
+  } catch (const YAML::Exception&) {
+  }
+  return f;
+}
+
+// The variant's name without the pivot key's scene-key override.
+std::string variantWithout(const StoredEpisode& e, const std::string& key) {
+  std::string v = e.label.empty() ? e.controller : e.controller + "/" + e.label, rest;
+  try {
+    const YAML::Node j = YAML::Load(e.config_json);
+    if (j["set"] && j["set"].IsSequence())
+      for (const auto& o : j["set"])
+        if (o.IsSequence() && o.size() == 2 && o[0].Scalar() != key)
+          rest += (rest.empty() ? "" : ", ") + o[0].Scalar() + "=" + o[1].Scalar();
+  } catch (const YAML::Exception&) {
+    return e.variant();
+  }
+  return rest.empty() ? v : v + " [" + rest + "]";
+}
+
+}  // namespace
+
+std::string pivotMarkdown(const std::vector<StoredEpisode>& rows, const std::string& key) {
+  std::set<std::string> available;
+  std::vector<std::string> value(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto f = pivotFields(rows[i]);
+    for (const auto& [k, v] : f) available.insert(k);
+    const auto it = f.find(key);
+    value[i] = it == f.end() ? "(none)" : it->second;
+  }
+  if (!available.count(key))
+    throw InputError("leaderboard --by '" + key + "': no stored episode has this key (there are: fit, clearance, " +
+                     joinComma(available) + ")");
+  // Tables: per scene, and fit and size unless the key is one of them.
+  using Table = std::tuple<std::string, std::string, double>;
+  std::map<Table, std::map<std::string, std::vector<std::size_t>>> tables;  // variant -> episode indices
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    tables[{r.scene, key == "fit" ? "" : r.fit, key == "diameter_mm" ? 0.0 : r.diameter_mm}][variantWithout(r, key)]
+        .push_back(i);
+  }
+  auto numeric = [](const std::string& t, double& x) {
+    char* end = nullptr;
+    x = std::strtod(t.c_str(), &end);
+    return !t.empty() && end && *end == '\0';
+  };
+  std::ostringstream o;
+  for (const auto& [table, variants] : tables) {
+    const auto& [scene, fit, d] = table;
+    std::set<std::string> vals;
+    for (const auto& [v, idx] : variants)
+      for (auto i : idx) vals.insert(value[i]);
+    std::vector<std::string> cols(vals.begin(), vals.end());
+    std::stable_sort(cols.begin(), cols.end(), [&](const std::string& a, const std::string& b) {
+      double x, y;
+      const bool na = numeric(a, x), nb = numeric(b, y);
+      return na && nb ? x < y : na != nb ? na : a < b;
+    });
+    o << "### " << scene << (fit.empty() ? "" : ", " + fit) << (d > 0 ? ", " + numberText(d, 6) + " mm" : "")
+      << ": success by " << key << "\n\n| controller |";
+    for (const auto& c : cols) o << " " << key << " = " << c << " |";
+    o << "\n|---|";
+    for (std::size_t c = 0; c < cols.size(); ++c) o << "---|";
+    o << "\n";
+    for (const auto& [variant, idx] : variants) {
+      std::vector<const StoredEpisode*> eps;
+      for (auto i : idx) eps.push_back(&rows[i]);
+      for (const auto& cp : splitByConfiguration(eps, key)) {
+        const auto& part = cp.members;
+        o << "| " << variant << (cp.name.empty() ? "" : " {" + cp.name + "}") << " |";
+        for (const auto& c : cols) {
+          long n = 0, k = 0;
+          for (const auto* e : part)
+            if (value[static_cast<std::size_t>(e - rows.data())] == c) {
+              ++n;
+              k += e->success;
+            }
+          if (n == 0) {
+            o << " — |";
+            continue;
+          }
+          const Interval ci = wilson(k, n);
+          char cell[96];
+          std::snprintf(cell, sizeof cell, " %ld/%ld, %.0f%% [%.0f–%.0f%%] |", k, n, 100.0 * k / n, 100 * ci.lo,
+                        100 * ci.hi);
+          o << cell;
+        }
+        o << "\n";
+      }
+    }
+    o << "\n";
+  }
+  if (rows.empty()) o << "(no episodes stored)\n";
+  else o << "Cells: successes/episodes, the rate and its 95 % Wilson interval (starts and replicas pooled).\n";
+  return o.str();
 }
 
 std::string clearanceMarkdown(const std::vector<ClearanceRow>& rows) {

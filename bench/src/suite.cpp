@@ -11,6 +11,7 @@
 #include <set>
 
 #include "fitbench/bench/ranges.h"
+#include "fitbench/common/random.h"
 #include "fitbench/common/text.h"
 #include "fitbench/controllers/controller.h"
 #include "fitbench/meshes/iso286.h"
@@ -41,24 +42,72 @@ std::vector<double> numbers(const Reader& c, const YAML::Node& n, const std::str
   return v;
 }
 
+// One controller parameter: a number, a list of numbers, or text.
+void applyParam(const Reader& c, const std::string& k, const YAML::Node& v, const std::string& field,
+                controllers::Params& p) {
+  bool numeric = v.IsSequence();
+  if (v.IsScalar()) {
+    try {
+      v.as<double>();
+      numeric = true;
+    } catch (const YAML::Exception&) {
+    }
+  }
+  if (numeric)
+    p.set(k, numbers(c, v, field));
+  else
+    p.setString(k, c.text(v, field));
+}
+
 void applyParams(const Reader& c, const YAML::Node& n, const std::string& field, controllers::Params& p) {
   if (!n.IsMap()) c.fail(n, field, "expected a mapping of parameter names to values");
-  for (const auto& kv : n) {
-    const std::string k = kv.first.Scalar();
-    const YAML::Node& v = kv.second;
-    bool numeric = v.IsSequence();
-    if (v.IsScalar()) {
-      try {
-        v.as<double>();
-        numeric = true;
-      } catch (const YAML::Exception&) {
-      }
-    }
-    if (numeric)
-      p.set(k, numbers(c, v, field + "." + k));
-    else
-      p.setString(k, c.text(v, field + "." + k));
+  for (const auto& kv : n) applyParam(c, kv.first.Scalar(), kv.second, field + "." + kv.first.Scalar(), p);
+}
+
+// A sweep's dimension over one controller parameter is keyed "params.KEY" (written
+// so in a sweep, or made from a list of lists in its `params:`).
+const std::string kParamPrefix = "params.";
+
+// Starts drawn from a distribution (misalign_rad, offset_m):
+//   {uniform: [[lo_x, hi_x], [lo_y, hi_y]], n: N, seed: S}
+//   {normal: [[mean_x, sigma_x], [mean_y, sigma_y]], n: N, seed: S}
+// N values [x, y], from the stream of S and the field's name (the two fields of
+// one seed draw independently); a draw is the episode's start, stored in its
+// configuration and so in its key.
+const std::set<std::string> kDrawnKeys = {"misalign_rad", "offset_m"};
+
+std::vector<YAML::Node> drawStarts(const Reader& c, const YAML::Node& n, const std::string& field) {
+  c.known(n, field, {"uniform", "normal", "n", "seed"});
+  const bool uniform = static_cast<bool>(n["uniform"]);
+  if (uniform == static_cast<bool>(n["normal"]))
+    c.fail(n, field, "expected one of uniform: [[lo_x, hi_x], [lo_y, hi_y]] or normal: [[mean_x, sigma_x], [mean_y, sigma_y]]");
+  if (!n["n"]) c.fail(n, field, "needs n: how many starts to draw");
+  const int count = static_cast<int>(c.number(n["n"], field + ".n", rangeOf("samples")));
+  const std::uint64_t seed = n["seed"] ? c.seed(n["seed"], field + ".seed") : 0;
+  const std::string dist = uniform ? "uniform" : "normal";
+  const YAML::Node a = n[dist];
+  if (!a.IsSequence() || a.size() != 2) c.fail(a, field + "." + dist, "expected two pairs, one per axis: [[a, b], [a, b]]");
+  double par[2][2];
+  for (int i = 0; i < 2; ++i) {
+    const auto v = numbers(c, a[i], field + "." + dist);
+    if (v.size() != 2) c.fail(a[i], field + "." + dist, "expected a pair [a, b]");
+    if (uniform && !(v[0] <= v[1])) c.fail(a[i], field + ".uniform", "expected [lo, hi] with lo <= hi");
+    if (!uniform && !(v[1] >= 0)) c.fail(a[i], field + ".normal", "expected [mean, sigma] with sigma >= 0");
+    par[i][0] = v[0];
+    par[i][1] = v[1];
   }
+  std::uint64_t h = 14695981039346656037ull;  // the field's own stream
+  for (unsigned char ch : field.substr(field.rfind('.') + 1)) h = (h ^ ch) * 1099511628211ull;
+  Rng rng(seed ^ h);
+  std::vector<YAML::Node> out;
+  for (int k = 0; k < count; ++k) {
+    YAML::Node xy(YAML::NodeType::Sequence);
+    for (int i = 0; i < 2; ++i)
+      xy.push_back(uniform ? rng.uniform(par[i][0], par[i][1]) : par[i][0] + par[i][1] * rng.normal());
+    xy.SetStyle(YAML::EmitterStyle::Flow);
+    out.push_back(xy);
+  }
+  return out;
 }
 
 Eigen::Vector2d pair(const Reader& c, const YAML::Node& n, const std::string& field) {
@@ -109,6 +158,11 @@ void applyEpisode(const Reader& c, const std::map<std::string, YAML::Node>& kv, 
   for (const auto& [k, v] : kv) {
     if (k.rfind(kSetPrefix, 0) == 0) {
       o.set.push_back({k.substr(kSetPrefix.size()), flowText(v)});
+      continue;
+    }
+    if (k.rfind(kParamPrefix, 0) == 0) {
+      if (k.size() == kParamPrefix.size()) c.fail(v, k, "expected params.NAME");
+      applyParam(c, k.substr(kParamPrefix.size()), v, k, o.params);
       continue;
     }
     if (k == "set") {
@@ -187,7 +241,8 @@ std::map<std::string, YAML::Node> entries(const Reader& c, const YAML::Node& n, 
   std::map<std::string, YAML::Node> kv;
   for (const auto& e : n) {
     const std::string k = e.first.Scalar();
-    if (!kEpisodeKeys.count(k)) c.fail(e.first, where + "." + k, "unknown key (known: " + joinComma(kEpisodeKeys) + ")");
+    if (!kEpisodeKeys.count(k) && k.rfind(kParamPrefix, 0) != 0)
+      c.fail(e.first, where + "." + k, "unknown key (known: " + joinComma(kEpisodeKeys) + ", params.NAME)");
     kv[k] = e.second;
   }
   return kv;
@@ -214,12 +269,54 @@ void pushSamples(const EpisodeOptions& o, const YAML::Node& n, const Extras& x, 
     }
 }
 
+using Dims = std::vector<std::pair<std::string, std::vector<YAML::Node>>>;
+
+// Every combination of the dimensions' values over the constants, one entry each.
+void expandDims(const Reader& c, const std::map<std::string, YAML::Node>& constants, const Dims& dims,
+                const YAML::Node& n, const EpisodeOptions& base, const Extras& base_extras, const SuiteOverrides& cli,
+                std::vector<std::pair<EpisodeOptions, YAML::Node>>& out, std::vector<bool>& trace) {
+  std::vector<std::size_t> idx(dims.size(), 0);
+  while (true) {
+    auto single = constants;
+    for (std::size_t d = 0; d < dims.size(); ++d) single[dims[d].first] = dims[d].second[idx[d]];
+    EpisodeOptions o = base;
+    Extras x = base_extras;
+    applyEpisode(c, single, o, x);
+    pushSamples(o, n, x, cli, out, trace);
+    std::size_t d = dims.size();
+    while (d > 0) {
+      --d;
+      if (++idx[d] < dims[d].second.size()) break;
+      idx[d] = 0;
+      if (d == 0) return;
+    }
+    if (dims.empty()) return;
+  }
+}
+
+// Drawn starts as dimensions: the entry's own, else the defaults'.
+void addDrawnStarts(const Reader& c, std::map<std::string, YAML::Node>& kv, const std::string& where,
+                    const std::map<std::string, YAML::Node>& default_draws, Dims& dims) {
+  for (const auto& k : kDrawnKeys) {
+    auto it = kv.find(k);
+    if (it != kv.end() && it->second.IsMap()) {
+      dims.emplace_back(k, drawStarts(c, it->second, where + "." + k));
+      kv.erase(it);
+    } else if (it == kv.end()) {
+      if (auto d = default_draws.find(k); d != default_draws.end())
+        dims.emplace_back(k, drawStarts(c, d->second, "defaults." + k));
+    }
+  }
+}
+
 // Expands a sweep mapping: list-valued keys are dimensions, others are constants.
 void expandSweep(const Reader& c, const YAML::Node& n, const std::string& where, const EpisodeOptions& base,
-                 const Extras& base_extras, const SuiteOverrides& cli,
-                 std::vector<std::pair<EpisodeOptions, YAML::Node>>& out, std::vector<bool>& trace) {
+                 const Extras& base_extras, const std::map<std::string, YAML::Node>& default_draws,
+                 const SuiteOverrides& cli, std::vector<std::pair<EpisodeOptions, YAML::Node>>& out,
+                 std::vector<bool>& trace) {
   auto kv = entries(c, n, where);
-  std::vector<std::pair<std::string, std::vector<YAML::Node>>> dims;
+  Dims dims;
+  addDrawnStarts(c, kv, where, default_draws, dims);
   std::map<std::string, YAML::Node> constants;
   // `set:` in a sweep: every override with a list value is a dimension of its own
   // (a list-valued scene key is swept as a list of lists).
@@ -239,8 +336,28 @@ void expandSweep(const Reader& c, const YAML::Node& n, const std::string& where,
     else
       kv.erase(it);
   }
+  // `params:` in a sweep: a parameter given a list of lists is a dimension over
+  // them (a vector parameter's values); a list of numbers stays one vector value.
+  if (auto it = kv.find("params"); it != kv.end() && it->second.IsMap()) {
+    YAML::Node fixed(YAML::NodeType::Map);
+    for (const auto& e : it->second) {
+      const YAML::Node& v = e.second;
+      bool lists = v.IsSequence() && v.size() > 0;
+      for (std::size_t i = 0; lists && i < v.size(); ++i) lists = v[i].IsSequence();
+      if (lists)
+        dims.emplace_back(kParamPrefix + e.first.Scalar(), std::vector<YAML::Node>(v.begin(), v.end()));
+      else
+        fixed[e.first.Scalar()] = v;
+    }
+    if (fixed.size() > 0)
+      kv["params"] = fixed;
+    else
+      kv.erase(it);
+  }
   for (const auto& [k, v] : kv) {
-    const bool is_list = v.IsSequence() && (!kVectorKeys.count(k) || (v.size() > 0 && v[0].IsSequence()));
+    // params.KEY: [a, b, ...] sweeps KEY over the list's elements, whatever their shape.
+    const bool is_list = v.IsSequence() && (k.rfind(kParamPrefix, 0) == 0 || !kVectorKeys.count(k) ||
+                                            (v.size() > 0 && v[0].IsSequence()));
     if (is_list) {
       if (v.size() == 0) c.fail(v, where + "." + k, "empty list");
       std::vector<YAML::Node> values(v.begin(), v.end());
@@ -249,23 +366,7 @@ void expandSweep(const Reader& c, const YAML::Node& n, const std::string& where,
       constants[k] = v;
     }
   }
-  std::vector<std::size_t> idx(dims.size(), 0);
-  while (true) {
-    auto single = constants;
-    for (std::size_t d = 0; d < dims.size(); ++d) single[dims[d].first] = dims[d].second[idx[d]];
-    EpisodeOptions o = base;
-    Extras x = base_extras;
-    applyEpisode(c, single, o, x);
-    pushSamples(o, n, x, cli, out, trace);
-    std::size_t d = dims.size();
-    while (d > 0) {
-      --d;
-      if (++idx[d] < dims[d].second.size()) break;
-      idx[d] = 0;
-      if (d == 0) return;
-    }
-    if (dims.empty()) return;
-  }
+  expandDims(c, constants, dims, n, base, base_extras, cli, out, trace);
 }
 
 }  // namespace
@@ -308,22 +409,34 @@ Suite loadSuite(const std::string& path, const SuiteOverrides& cli) {
   std::vector<std::pair<EpisodeOptions, YAML::Node>> expanded;
   c.known(root, "", {"name", "description", "defaults", "episodes", "sweep", "sweeps"});
   if (root["name"]) suite.name = c.text(root["name"], "name");
-  if (root["defaults"]) applyEpisode(c, entries(c, root["defaults"], "defaults"), base, base_extras);
+  std::map<std::string, YAML::Node> default_draws;  // drawn starts, expanded per entry
+  if (root["defaults"]) {
+    auto kv = entries(c, root["defaults"], "defaults");
+    for (const auto& k : kDrawnKeys)
+      if (auto it = kv.find(k); it != kv.end() && it->second.IsMap()) {
+        drawStarts(c, it->second, "defaults." + k);  // checked here, at its line
+        default_draws[k] = it->second;
+        kv.erase(it);
+      }
+    applyEpisode(c, kv, base, base_extras);
+  }
   if (!root["episodes"] && !root["sweep"] && !root["sweeps"]) c.fail(root, "(top level)", "a suite needs `episodes`, `sweep` or `sweeps`");
   if (const auto eps = root["episodes"]) {
     if (!eps.IsSequence()) c.fail(eps, "episodes", "expected a list of episodes");
     for (std::size_t i = 0; i < eps.size(); ++i) {
-      EpisodeOptions o = base;
-      Extras x = base_extras;
-      applyEpisode(c, entries(c, eps[i], "episodes[" + std::to_string(i) + "]"), o, x);
-      pushSamples(o, eps[i], x, cli, expanded, suite.trace);
+      const std::string where = "episodes[" + std::to_string(i) + "]";
+      auto kv = entries(c, eps[i], where);
+      Dims dims;  // an episode's only dimensions: its drawn starts
+      addDrawnStarts(c, kv, where, default_draws, dims);
+      expandDims(c, kv, dims, eps[i], base, base_extras, cli, expanded, suite.trace);
     }
   }
-  if (const auto sw = root["sweep"]) expandSweep(c, sw, "sweep", base, base_extras, cli, expanded, suite.trace);
+  if (const auto sw = root["sweep"]) expandSweep(c, sw, "sweep", base, base_extras, default_draws, cli, expanded, suite.trace);
   if (const auto sws = root["sweeps"]) {
     if (!sws.IsSequence()) c.fail(sws, "sweeps", "expected a list of sweep mappings");
     for (std::size_t i = 0; i < sws.size(); ++i)
-      expandSweep(c, sws[i], "sweeps[" + std::to_string(i) + "]", base, base_extras, cli, expanded, suite.trace);
+      expandSweep(c, sws[i], "sweeps[" + std::to_string(i) + "]", base, base_extras, default_draws, cli, expanded,
+                  suite.trace);
   }
   for (auto& [o, node] : expanded) {
     o.suite = suite.name;

@@ -2,6 +2,7 @@
 // the regression comparator of nightly runs.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -99,6 +100,68 @@ TEST(Leaderboard, LabelledVariantsAreSeparateRows) {
   EXPECT_EQ(board[0].successes, 1);
   EXPECT_EQ(board[1].controller, "dwdob");
   EXPECT_EQ(board[1].successes, 0);
+}
+
+// An e-stop counts by its cause, read from its reason against its own rules.
+TEST(Leaderboard, EstopsCountByTheirCause) {
+  auto estop = [](const std::string& reason, const std::string& rules) {
+    StoredEpisode e = episode("pd_h", false, 95, 1, -1, 2);
+    e.reason = reason;
+    e.config_json = rules;
+    return e;
+  };
+  EXPECT_EQ(outcomeLabel(estop("t=0.120 s: |F| = 95.1 N, |T| = 1.20 N m", "")), "estop(F)");
+  EXPECT_EQ(outcomeLabel(estop("t=0.120 s: |F| = 40.0 N, |T| = 5.31 N m", "")), "estop(T)");
+  EXPECT_EQ(outcomeLabel(estop("t=0.120 s: |F| = 95.0 N, |T| = 5.31 N m through a 100 Hz filter", "")), "estop(F+T)");
+  // Under its own limits (a suite's rules), not the paper's.
+  EXPECT_EQ(outcomeLabel(estop("t=0.1 s: |F| = 60.0 N, |T| = 1.00 N m", R"({"rules": {"estop_force_N": 50}})")),
+            "estop(F)");
+  EXPECT_EQ(outcomeLabel(estop("no numbers", "")), "estop");
+  StoredEpisode ok = episode("pd_h", true, 10, 1, 1, 2);
+  EXPECT_EQ(outcomeLabel(ok), "inserted");
+  const auto board = leaderboard({estop("t=0.1 s: |F| = 95.1 N, |T| = 1.20 N m", ""),
+                                  estop("t=0.1 s: |F| = 40.0 N, |T| = 5.31 N m", ""), ok});
+  ASSERT_EQ(board.size(), 1u);
+  EXPECT_EQ(board[0].outcomes, "estop(F) 1, estop(T) 1, inserted 1");
+}
+
+// The pivot on a swept key: a column per value, a row per variant, each cell the
+// successes over the episodes with that value; an absent key lists those there are.
+TEST(Leaderboard, PivotsAnySweptKey) {
+  std::vector<StoredEpisode> rows;
+  auto add = [&](const std::string& ctrl, const std::string& damping, double tilt, bool ok) {
+    StoredEpisode e = episode(ctrl, ok, 10, 1, ok ? 1 : -1, 2);
+    char t[16];
+    std::snprintf(t, sizeof t, "%g", tilt);
+    e.config_json = R"({"misalign_rad": [)" + std::string(t) + R"(, 0], "time_limit_s": 3, )"
+                    R"("resolved_params": {"damping": ")" + damping + R"(", "kp": "0.1"}})";
+    rows.push_back(e);
+  };
+  for (double tilt : {0.01, 0.02, 0.03}) {
+    add("pd_damping", "50,50,0", tilt, tilt < 0.025);
+    add("pd_damping", "200,200,0", tilt, true);
+    add("pd_l", "0", tilt, false);
+  }
+  const std::string by_damping = pivotMarkdown(rows, "damping");
+  EXPECT_NE(by_damping.find("| controller | damping = 0 | damping = 200,200,0 | damping = 50,50,0 |"), std::string::npos)
+      << by_damping;
+  EXPECT_NE(by_damping.find("| pd_damping | — | 3/3, 100% [44–100%] | 2/3, 67% [21–94%] |"), std::string::npos)
+      << by_damping;
+  const std::string by_params = pivotMarkdown(rows, "params.damping");  // the same column, by its other name
+  EXPECT_NE(by_params.find("| params.damping = 200,200,0 |"), std::string::npos) << by_params;
+  EXPECT_NE(by_params.find("| pd_damping | — | 3/3, 100% [44–100%] | 2/3, 67% [21–94%] |"), std::string::npos)
+      << by_params;
+  // By the start: the rows keep their configuration difference, named.
+  const std::string by_tilt = pivotMarkdown(rows, "misalign_rad");
+  EXPECT_NE(by_tilt.find("| pd_damping {damping=200,200,0} | 1/1, 100%"), std::string::npos) << by_tilt;
+  EXPECT_NE(by_tilt.find("misalign_rad = [0.03, 0]"), std::string::npos) << by_tilt;
+  try {
+    pivotMarkdown(rows, "dampnig");
+    ADD_FAILURE() << "an absent key passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("damping"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("misalign_rad"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

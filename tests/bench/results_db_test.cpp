@@ -234,13 +234,74 @@ TEST(Report, WritesMarkdownAndSelfContainedHtmlWithThePapersFigures) {
   const fs::path out = tmp("report");
   ASSERT_EQ(cli::report(db_path, "traced", out.string()), 0);
   for (const char* f : {"report.md", "report.html", "episodes.csv", "exp1_wrench_depth.png", "exp1_passivity.png",
-                        "exp2_dwdob.png"})
+                        "exp2_dwdob.png", "group_exp1.png", "group_exp2.png", "success_peg_in_hole__H7_h6__20_mm.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   std::ifstream in(out / "report.html");
   const std::string html((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
   EXPECT_EQ(html.find("src='exp"), std::string::npos);  // nothing linked: opens offline
   EXPECT_NE(html.find("dwdob"), std::string::npos);
+  // Its tables are the leaderboard's, to the character (one median, one interval),
+  // and every table is valid Markdown: each row has its header's column count.
+  std::ifstream md_in(out / "report.md");
+  const std::string md((std::istreambuf_iterator<char>(md_in)), {});
+  const auto rows = ResultsDb(db_path, ResultsDb::Access::kReadOnly).rows();
+  EXPECT_NE(md.find(leaderboardMarkdown(leaderboard(rows))), std::string::npos);
+  std::istringstream lines(md);
+  std::string line;
+  int columns = -1, tables = 0;
+  auto count = [](const std::string& l) {
+    int n = 0;
+    for (std::size_t i = 0; i < l.size(); ++i) n += l[i] == '|' && (i == 0 || l[i - 1] != '\\');
+    return n;
+  };
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] != '|') {
+      columns = -1;
+      continue;
+    }
+    if (columns < 0) {
+      columns = count(line);
+      ++tables;
+    }
+    EXPECT_EQ(count(line), columns) << line;
+  }
+  EXPECT_GE(tables, 1);
+}
+
+// A parameter sweep: the report plots success and the depth fraction against the
+// swept value; a report that fails leaves its output folder as it was.
+TEST(Report, PlotsEachSweptKeyAndFailsWithoutLeavingOutput) {
+  const fs::path p = tmp("swept.yaml");
+  std::ofstream(p) << "name: swept\ndefaults: {time_limit_s: 0.03, settle_s: 0.02}\n"
+                      "sweep: {controller: impedance, params.feed: [[0, 0, -10, 0, 0, 0], [0, 0, -20, 0, 0, 0]]}\n";
+  const auto db_path = tmp("swept.db").string();
+  {
+    ResultsDb db(db_path);
+    runSuite(loadSuite(p.string()), db, quiet());
+  }
+  const fs::path out = tmp("swept_report");
+  ::testing::internal::CaptureStdout();
+  ASSERT_EQ(cli::report(db_path, "swept", out.string(), false), 0);
+  ::testing::internal::GetCapturedStdout();
+  bool sweep_plot = false;
+  for (const auto& e : fs::directory_iterator(out))
+    sweep_plot = sweep_plot || (e.path().filename().string().rfind("sweep_", 0) == 0 &&
+                                e.path().filename().string().find("feed") != std::string::npos);
+  EXPECT_TRUE(sweep_plot);
+  std::ifstream in(out / "swept.csv");
+  const std::string swept((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(swept.find("\"0,0,-10,0,0,0\""), std::string::npos) << swept;
+  // No episodes of that suite: refused, and OUT (with a file of its own) untouched.
+  const fs::path keep = tmp("kept_report");
+  fs::create_directories(keep);
+  std::ofstream(keep / "mine.txt") << "mine";
+  EXPECT_THROW(cli::report(db_path, "no_such_suite", keep.string(), false), InputError);
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(keep)) left.push_back(e.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"mine.txt"});
+  for (const auto& e : fs::directory_iterator(keep.parent_path()))
+    EXPECT_EQ(e.path().filename().string().find("kept_report.partial"), std::string::npos) << e.path();
 }
 
 // A sampled fit sweep and a recorded history: the report plots success against

@@ -2,6 +2,7 @@
 // file, line and field named, before any episode runs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -178,6 +179,117 @@ TEST(Suite, SetOverridesSceneKeysAndSweepsLists) {
   const std::string err = errorOf(bad);
   EXPECT_NE(err.find(bad), std::string::npos) << err;
   EXPECT_NE(err.find("compliance.joint.stifnes"), std::string::npos) << err;
+}
+
+TEST(Suite, ParametersSweepLikeSceneKeysIncludingVectors) {
+  const Suite s = loadSuite(writeSuite("params_sweep.yaml", R"(sweep:
+  controller: impedance
+  params: {damping: [[50, 50, 0, 2, 2, 0], [200, 200, 0, 5, 5, 0]], feed: [0, 0, -10, 0, 0, 0]}
+  params.stiffness: [[100, 100, 0, 5, 5, 5], [300, 300, 0, 20, 20, 20], [150, 150, 0, 10, 10, 10]]
+)"));
+  ASSERT_EQ(s.episodes.size(), 6u);  // 2 dampings x 3 stiffnesses; the feed, a list of numbers, is one value
+  std::set<std::vector<double>> dampings, stiffnesses;
+  std::set<std::string> keys;
+  for (const auto& e : s.episodes) {
+    dampings.insert(e.options.params.vector("damping", {}));
+    stiffnesses.insert(e.options.params.vector("stiffness", {}));
+    EXPECT_EQ(e.options.params.vector("feed", {}), (std::vector<double>{0, 0, -10, 0, 0, 0}));
+    keys.insert(e.key);
+  }
+  EXPECT_EQ(dampings, (std::set<std::vector<double>>{{50, 50, 0, 2, 2, 0}, {200, 200, 0, 5, 5, 0}}));
+  EXPECT_EQ(stiffnesses.size(), 3u);
+  EXPECT_EQ(keys.size(), 6u);
+  // A scalar parameter sweeps under its dotted name; a list of numbers in a sweep's
+  // params stays one vector value (pd_sweep.yaml's gains).
+  const Suite t = loadSuite(writeSuite("params_scalar.yaml", R"(sweep:
+  controller: pd_l
+  params.fdot_cutoff_hz: [10, 15, 30]
+  params: {kp: [0.2, 0.2, 1, 1]}
+)"));
+  ASSERT_EQ(t.episodes.size(), 3u);
+  std::set<double> cutoffs;
+  for (const auto& e : t.episodes) {
+    cutoffs.insert(e.options.params.scalar("fdot_cutoff_hz", 0));
+    EXPECT_EQ(e.options.params.vector("kp", {}), (std::vector<double>{0.2, 0.2, 1, 1}));
+  }
+  EXPECT_EQ(cutoffs, (std::set<double>{10, 15, 30}));
+  // A swept value the controller refuses names the parameter, at its line.
+  const std::string bad = writeSuite("params_bad.yaml", "sweep:\n  controller: impedance\n  params: {damping: [[1, 2], [3, 4]]}\n");
+  const std::string err = errorOf(bad);
+  EXPECT_NE(err.find("damping"), std::string::npos) << err;
+  EXPECT_NE(err.find(":3:"), std::string::npos) << err;
+}
+
+TEST(Suite, StartsDrawnFromADistributionAreSeededBoundedAndKeyed) {
+  const auto load = [](const std::string& name, const std::string& dist) {
+    return loadSuite(writeSuite(name, "sweep:\n  controller: pd_l\n  misalign_rad: " + dist + "\n"));
+  };
+  const Suite u = load("draw_u.yaml", "{uniform: [[-0.03, 0.03], [0.01, 0.02]], n: 256, seed: 7}");
+  ASSERT_EQ(u.episodes.size(), 256u);
+  double mean_x = 0, mean_y = 0;
+  std::set<std::string> keys;
+  for (const auto& e : u.episodes) {
+    const auto m = e.options.misalign_rad;
+    EXPECT_TRUE(m.x() >= -0.03 && m.x() < 0.03 && m.y() >= 0.01 && m.y() < 0.02) << m.transpose();
+    mean_x += m.x() / 256;
+    mean_y += m.y() / 256;
+    keys.insert(e.key);
+  }
+  EXPECT_EQ(keys.size(), 256u);  // each draw is a start of its own
+  // Means within 4 standard errors of the uniform's (sigma = width / sqrt(12)).
+  EXPECT_NEAR(mean_x, 0.0, 4 * 0.06 / std::sqrt(12.0) / 16);
+  EXPECT_NEAR(mean_y, 0.015, 4 * 0.01 / std::sqrt(12.0) / 16);
+  // The same seed draws the same starts; another seed others.
+  const Suite again = load("draw_u2.yaml", "{uniform: [[-0.03, 0.03], [0.01, 0.02]], n: 256, seed: 7}");
+  const Suite other = load("draw_u3.yaml", "{uniform: [[-0.03, 0.03], [0.01, 0.02]], n: 256, seed: 8}");
+  for (std::size_t i = 0; i < 256; ++i) {
+    EXPECT_EQ(u.episodes[i].key, again.episodes[i].key);
+    EXPECT_NE(u.episodes[i].options.misalign_rad, other.episodes[i].options.misalign_rad);
+  }
+  // Normal draws: sample mean and standard deviation near the stated ones.
+  const Suite g = load("draw_n.yaml", "{normal: [[0.01, 0.002], [0, 0.004]], n: 256, seed: 3}");
+  ASSERT_EQ(g.episodes.size(), 256u);
+  double sx = 0, sxx = 0, sy = 0, syy = 0;
+  for (const auto& e : g.episodes) {
+    sx += e.options.misalign_rad.x();
+    sxx += e.options.misalign_rad.x() * e.options.misalign_rad.x();
+    sy += e.options.misalign_rad.y();
+    syy += e.options.misalign_rad.y() * e.options.misalign_rad.y();
+  }
+  const double n = 256, mx = sx / n, my = sy / n;
+  EXPECT_NEAR(mx, 0.01, 4 * 0.002 / 16);
+  EXPECT_NEAR(my, 0.0, 4 * 0.004 / 16);
+  EXPECT_NEAR(std::sqrt(sxx / n - mx * mx), 0.002, 0.002 * 0.18);  // SE of sigma ~ sigma/sqrt(2n) = 4.4 %
+  EXPECT_NEAR(std::sqrt(syy / n - my * my), 0.004, 0.004 * 0.18);
+  // Defaults draw for every entry that gives no start of its own; offsets draw
+  // from their own stream (the same seed, another field).
+  const Suite d = loadSuite(writeSuite("draw_defaults.yaml", R"(defaults:
+  misalign_rad: {uniform: [[-0.01, 0.01], [-0.01, 0.01]], n: 5, seed: 1}
+  offset_m: {uniform: [[-0.01, 0.01], [-0.01, 0.01]], n: 2, seed: 1}
+episodes:
+  - {controller: pd_l}
+  - {controller: dwdob, misalign_rad: [0.001, 0]}
+)"));
+  ASSERT_EQ(d.episodes.size(), 5u * 2 + 2);
+  for (const auto& e : d.episodes) EXPECT_NE(e.options.misalign_rad, e.options.offset_m);
+  // Bad distributions name the field at its line.
+  struct Case {
+    const char* name;
+    const char* dist;
+    const char* expect;
+  };
+  for (const Case& c : {Case{"d1.yaml", "{uniform: [[0.03, -0.03], [0, 0]], n: 4}", "lo <= hi"},
+                        Case{"d2.yaml", "{normal: [[0, -1], [0, 0]], n: 4}", "sigma >= 0"},
+                        Case{"d3.yaml", "{uniform: [[0, 1], [0, 1]]}", "needs n"},
+                        Case{"d4.yaml", "{uniform: [[0, 1], [0, 1]], normal: [[0, 1], [0, 1]], n: 2}", "one of"},
+                        Case{"d5.yaml", "{uniform: [[0, 1]], n: 2}", "two pairs"},
+                        Case{"d6.yaml", "{uniform: [[0, 1], [0, 1]], n: 2, sead: 1}", "sead"}}) {
+    const std::string path = writeSuite(c.name, std::string("sweep:\n  controller: pd_l\n  misalign_rad: ") + c.dist + "\n");
+    const std::string e = errorOf(path);
+    EXPECT_NE(e.find(":3:"), std::string::npos) << c.name << ": " << e;
+    EXPECT_NE(e.find("misalign_rad"), std::string::npos) << c.name << ": " << e;
+    EXPECT_NE(e.find(c.expect), std::string::npos) << c.name << ": " << e;
+  }
 }
 
 TEST(Suite, TheKeyIsAPureFunctionOfTheConfiguration) {

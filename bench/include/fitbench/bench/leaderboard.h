@@ -3,6 +3,7 @@
 // (docs/suites.md, "Leaderboard"; the nightly comparison is gate.h).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -46,7 +47,7 @@ struct BoardRow {
   double latency_p99_us = 0;            // median of the episodes' p99 (the controller's own time)
   double latency_max_us = 0;            // worst cycle of all
   long over_budget = 0, preempted = 0;
-  std::string outcomes;                 // e.g. "estop 3, stuck 1"
+  std::string outcomes;                 // e.g. "estop(F) 3, stuck 1" (outcomeLabel)
 };
 
 // The graded comparison of two neighbouring rows: the probability that an
@@ -74,6 +75,8 @@ std::vector<BoardRow> leaderboard(const std::vector<StoredEpisode>& rows);
 struct BoardGroup {
   BoardRow row;
   std::vector<const StoredEpisode*> episodes;
+  std::string variant;                           // the row's variant, before its configuration difference
+  std::map<std::string, std::string> differing;  // the fields that split it from its variant's other rows
 };
 std::vector<BoardGroup> leaderboardGroups(const std::vector<StoredEpisode>& rows);
 std::string leaderboardMarkdown(const std::vector<BoardRow>& rows);
@@ -94,6 +97,21 @@ struct ClearanceRow {
 };
 std::vector<ClearanceRow> clearanceBoard(const std::vector<StoredEpisode>& rows, int bins);  // bins >= 1
 std::string clearanceMarkdown(const std::vector<ClearanceRow>& rows);
+
+// An episode's outcome as leaderboards count it: an e-stop by its cause,
+// estop(F) (|F| over its limit), estop(T) (|T|) or estop(F+T), read from its
+// reason and its rules; every other outcome as stored.
+std::string outcomeLabel(const StoredEpisode& e);
+
+// Success of every variant against one swept key (`fitbench leaderboard --by
+// KEY`): per scene (and fit and size unless KEY is one of them) a table with a
+// row per variant (named by what else differs) and a column per value of KEY,
+// each cell k/n, the rate and its Wilson interval. KEY is any field an
+// episode's configuration holds: a start field (misalign_rad, offset_m, seed,
+// realization), fit, diameter_mm, a controller parameter (NAME or params.NAME),
+// a scene-key override (its dotted key), time_limit_s, rules.*, perturbation.*.
+// Throws InputError naming the keys there are when no episode has KEY.
+std::string pivotMarkdown(const std::vector<StoredEpisode>& rows, const std::string& key);
 
 // Per controller, over its episodes: median p50, median and worst p99 and p99.9,
 // worst single update, and cycles over each episode's budget (summed).
