@@ -20,6 +20,7 @@ add_library(fitbench_scenes
   src/mating_pair.cpp
   src/scene_file.cpp
   src/scene_ranges.cpp
+  src/scene_fields.cpp
   src/yaml_reader.cpp
   src/threading_monitor.cpp
   src/latch.cpp)

@@ -172,8 +172,11 @@ std::string outcomeLabel(const StoredEpisode& e) {
   if (fp != std::string::npos) f = std::strtod(e.reason.c_str() + fp + 6, nullptr);
   if (tp != std::string::npos) t = std::strtod(e.reason.c_str() + tp + 6, nullptr);
   if (!std::isfinite(f) || !std::isfinite(t)) return "estop";
-  const bool over_f = f > ruleOf(e, "estop_force_N", 90.0), over_t = t > ruleOf(e, "estop_torque_Nm", 5.0);
-  return over_f && over_t ? "estop(F+T)" : over_f ? "estop(F)" : over_t ? "estop(T)" : "estop";
+  const double lf = ruleOf(e, "estop_force_N", 90.0), lt = ruleOf(e, "estop_torque_Nm", 5.0);
+  const bool over_f = f > lf, over_t = t > lt;
+  if (over_f || over_t) return over_f && over_t ? "estop(F+T)" : over_f ? "estop(F)" : "estop(T)";
+  // Printed at the limit (|T| = 5.00 for 5.004): the one nearer its limit tripped.
+  return f / lf >= t / lt ? "estop(F)" : "estop(T)";
 }
 
 namespace {

@@ -117,6 +117,8 @@ TEST(Leaderboard, EstopsCountByTheirCause) {
   EXPECT_EQ(outcomeLabel(estop("t=0.1 s: |F| = 60.0 N, |T| = 1.00 N m", R"({"rules": {"estop_force_N": 50}})")),
             "estop(F)");
   EXPECT_EQ(outcomeLabel(estop("no numbers", "")), "estop");
+  // Printed at its limit (5.004 N m reads 5.00): the one nearer its limit.
+  EXPECT_EQ(outcomeLabel(estop("t=2.658 s: |F| = 49.2 N, |T| = 5.00 N m", "")), "estop(T)");
   StoredEpisode ok = episode("pd_h", true, 10, 1, 1, 2);
   EXPECT_EQ(outcomeLabel(ok), "inserted");
   const auto board = leaderboard({estop("t=0.1 s: |F| = 95.1 N, |T| = 1.20 N m", ""),
