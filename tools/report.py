@@ -70,9 +70,10 @@ def wilson(k, n, z=1.959963984540054):
     return max(0.0, c - h), min(1.0, c + h)
 
 
-def save(fig, out, name, figures, caption):
+def save(fig, out, name, figures, caption, laid_out=False):
     path = os.path.join(out, name)
-    fig.tight_layout()
+    if not laid_out:
+        fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
     figures.append((name, caption))
@@ -265,10 +266,10 @@ def screw_figures(rows, out, figures):
 
 
 def traced_group_figures(rows, out, figures):
-    """Every traced group: one column per controller variant, |F| and depth over
-    time, one line per start (its tilt and offset in the legend), the time axis
-    cut to where the action is: until every trace has settled (or ended), plus a
-    margin."""
+    """Every traced group: one panel per controller variant (its outcome counts in
+    the title), |F| and depth over time, one colour per start (the tilts in the
+    shared legend), each panel's time axis cut to where its traces settle or end,
+    plus a margin."""
     groups = sorted({r["group"] or "(no group)" for r in rows if r["trace_path"]})
     for g in groups:
         runs = [r for r in rows if (r["group"] or "(no group)") == g and r["trace_path"]]
@@ -277,30 +278,53 @@ def traced_group_figures(rows, out, figures):
         if not traced:
             continue
         variants = controllers_in([r for r, _ in traced])
-        t_end = max(activity_end(r, t) for r, t in traced)
-        t_end = min(t_end * 1.15 + 0.02, max(t["t_s"][-1] for _, t in traced))
-        fig, axes = plt.subplots(2, len(variants), figsize=(3.6 * len(variants) + 1, 6), sharex=True, sharey="row",
-                                 squeeze=False)
-        cmap = plt.get_cmap("tab10" if len(traced) <= 10 else "tab20")
+        start = lambda r: (float(r["misalign_x_rad"]), float(r["misalign_y_rad"]))
+        starts = sorted({start(r) for r, _ in traced})
+        cmap = plt.get_cmap("tab10" if len(starts) <= 10 else "tab20")
+        colour = {s: cmap(i % cmap.N) for i, s in enumerate(starts)}
+        ncol = min(4, len(variants))
+        blocks = (len(variants) + ncol - 1) // ncol
+        fig, axes = plt.subplots(2 * blocks, ncol, figsize=(3.8 * ncol + 2.2, 4.2 * blocks + 0.6), squeeze=False)
+        f_max = max(max(math.sqrt(x * x + y * y + z * z) for x, y, z in zip(t["Fx_N"], t["Fy_N"], t["Fz_N"]))
+                    for _, t in traced)
+        ends = []
         for j, v in enumerate(variants):
+            top, bottom = axes[2 * (j // ncol)][j % ncol], axes[2 * (j // ncol) + 1][j % ncol]
             mine = [(r, t) for r, t in traced if name(r) == v]
-            for k, (r, t) in enumerate(mine):
+            for r, t in mine:
                 f = [math.sqrt(x * x + y * y + z * z) for x, y, z in zip(t["Fx_N"], t["Fy_N"], t["Fz_N"])]
-                label = "tilt (%.1f, %.1f) mrad: %s" % (1e3 * float(r["misalign_x_rad"]), 1e3 * float(r["misalign_y_rad"]),
-                                                         r["outcome"])
-                color = cmap(k % cmap.N)
-                axes[0][j].plot(t["t_s"], f, lw=0.9, color=color, label=label)
-                axes[1][j].plot(t["t_s"], [1e3 * d for d in t["depth_m"]], lw=0.9, color=color, label=label)
-            axes[0][j].set_title(v, fontsize=9)
-            axes[1][j].set_xlabel("time since the controller started [s]")
-            axes[1][j].legend(fontsize=6, loc="best")
-            axes[1][j].set_xlim(0, t_end)
-        axes[0][0].set_ylabel("|F| at the sensor [N]")
-        axes[1][0].set_ylabel("depth [mm]")
+                top.plot(t["t_s"], f, lw=0.9, color=colour[start(r)])
+                bottom.plot(t["t_s"], [1e3 * d for d in t["depth_m"]], lw=0.9, color=colour[start(r)])
+            t_end = max(activity_end(r, t) for r, t in mine)
+            t_end = min(t_end * 1.15 + 0.02, max(t["t_s"][-1] for _, t in mine))
+            ends.append(t_end)
+            counts = defaultdict(int)
+            for r, _ in mine:
+                counts[r["outcome"]] += 1
+            top.set_title("%s: %s" % (v, ", ".join("%s %d" % kv for kv in sorted(counts.items()))), fontsize=8)
+            top.set_ylim(0, 1.05 * f_max)
+            top.set_ylabel("|F| at the sensor [N]", fontsize=8)
+            bottom.set_ylabel("depth [mm]", fontsize=8)
+            bottom.set_xlabel("time since the controller started [s]", fontsize=8)
+            for ax in (top, bottom):
+                ax.set_xlim(0, t_end)
+            lo, hi = bottom.get_ylim()  # at least 1 mm of depth: a stuck peg's µm creep is not drawn as motion
+            if hi - lo < 1.0:
+                mid = 0.5 * (lo + hi)
+                bottom.set_ylim(mid - 0.5, mid + 0.5)
+            bottom.ticklabel_format(axis="y", useOffset=False)
+        for j in range(len(variants), blocks * ncol):  # empty cells of the last block
+            axes[2 * (j // ncol)][j % ncol].axis("off")
+            axes[2 * (j // ncol) + 1][j % ncol].axis("off")
+        handles = [plt.Line2D([], [], color=colour[s], lw=1.5) for s in starts]
+        fig.legend(handles, ["tilt (%.1f, %.1f) mrad" % (1e3 * s[0], 1e3 * s[1]) for s in starts], fontsize=7,
+                   loc="upper right", title="start", title_fontsize=8)
+        fig.tight_layout(rect=(0, 0, 1 - 1.9 / (3.8 * ncol + 2.2), 1))
         fname = "group_%s.png" % "".join(c if c.isalnum() else "_" for c in g)
         save(fig, out, fname, figures,
-             "Group %s: |F| and depth per controller (one panel each), one line per start; time axis to %.2f s, "
-             "where the last trace settles or ends." % (g, t_end))
+             "Group %s: |F| and depth per controller (one panel each, its outcomes in the title), one colour per "
+             "start; each panel's time axis ends where its traces settle or end (%.2f-%.2f s)." % (g, min(ends), max(ends)),
+             laid_out=True)
 
 
 def activity_end(r, t):

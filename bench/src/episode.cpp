@@ -254,6 +254,19 @@ EpisodeOptions optionsFromConfig(const std::string& json, std::string* scene_sha
     o.rules.stuck_window_s = rules["stuck_window_s"].as<double>();
     o.rules.stuck_progress_m = rules["stuck_progress_m"].as<double>();
     for (const auto& kv : j["set"]) o.set.push_back({kv[0].as<std::string>(), kv[1].as<std::string>()});
+    // A perturbed replica: its stream, index and sizes (the draw follows from them).
+    if (const YAML::Node p = j["perturbation"]; p && p.IsMap()) {
+      Perturbation& q = o.perturbation;
+      q.enabled = true;
+      q.seed = p["seed"].as<std::uint64_t>();
+      o.replica = p["replica"].as<int>();
+      q.tilt_rad = p["tilt_rad"].as<double>();
+      q.offset_m = p["offset_m"].as<double>();
+      q.sensor_noise_N = p["sensor_noise_N"].as<double>();
+      q.sensor_noise_Nm = p["sensor_noise_Nm"].as<double>();
+      q.realization = p["realization"].as<bool>();
+      q.ulp = p["ulp"].as<bool>();
+    }
   } catch (const YAML::Exception& e) {
     throw InputError(std::string("episode configuration: a field is missing or malformed (") + e.what() + ")");
   }

@@ -87,6 +87,15 @@ TEST(StoredConfiguration, ReadBackResolvesToTheSameKey) {
   cases[3].scene = "screw_m6";
   cases[3].controller = "impedance";
   cases[3].time_limit_s = 2;
+  // A perturbed replica (its stream, index and sizes), with an e-stop filter.
+  bench::EpisodeOptions replica;
+  replica.perturbation.enabled = true;
+  replica.perturbation.seed = 77;
+  replica.perturbation.tilt_rad = 2e-4;
+  replica.perturbation.ulp = true;
+  replica.replica = 5;
+  replica.rules.estop_filter_hz = 100;
+  cases.push_back(replica);
   for (const auto& o : cases) {
     const bench::ResolvedEpisode a = bench::resolveEpisode(o);
     const bench::ResolvedEpisode b = bench::resolveEpisode(bench::optionsFromConfig(a.json));
