@@ -39,6 +39,13 @@ out=$(FITBENCH_PLUGIN_PATH="$plugin" "$fitbench" --plugin "$plugin" controllers)
   --time-limit 0.05 --settle-s 0.02 >/dev/null || fail "tdpc around pd_damping failed"
 expect_refusal "damping[3]" --plugin "$plugin" episode --controller pd_damping --param damping=1,1,1,-1,1,1 --time-limit 0.05
 
+# A Slurm sweep's jobs load the plugins this command loaded.
+"$fitbench" --plugin "$plugin" slurm smoke --shards 2 --out "$work/slurm" >/dev/null || fail "slurm with a plugin failed"
+abs=$(realpath "$plugin")
+for f in "$work"/slurm/fitbench_smoke_shards.sbatch "$work"/slurm/fitbench_smoke_merge.sbatch; do
+  grep -qF -- "--plugin '$abs'" "$f" || fail "$f does not load the plugin: $(cat "$f")"
+done
+
 expect_refusal "no such file" --plugin "$work/none.so" controllers
 expect_refusal "not a fitbench plugin" --plugin "$(ldd "$fitbench" | awk '/libm\.so/ {print $3}')" controllers
 expect_refusal "built against another fitbench ABI (plugin: abi 0;" --plugin "$skewed" controllers
