@@ -73,6 +73,7 @@ scenes::PegInHoleConfig sceneConfig(const EpisodeOptions& opt, const std::string
   }
   cfg.parts.seed = opt.seed;
   cfg.sim.ft.seed = opt.seed + 1;
+  cfg.localization.seed = opt.seed;  // the hole estimate's error (its own stream of the seed)
   if (opt.has_misalign) cfg.misalign_rad = opt.misalign_rad;
   if (opt.has_offset) cfg.offset_m = opt.offset_m;
   if (opt.perturbation.enabled) {
@@ -81,6 +82,7 @@ scenes::PegInHoleConfig sceneConfig(const EpisodeOptions& opt, const std::string
     cfg.misalign_rad += d.tilt_rad;
     cfg.offset_m += d.offset_m;
     cfg.q0_ulp = d.q0_ulp;
+    if (!p.ulp) cfg.localization.seed = d.sensor_seed ^ 0x5EEDULL;  // a replica's own localization error
     if (!p.ulp && (p.sensor_noise_N > 0 || p.sensor_noise_Nm > 0)) {
       cfg.sim.ft.noise_sigma << p.sensor_noise_N, p.sensor_noise_N, p.sensor_noise_N, p.sensor_noise_Nm,
           p.sensor_noise_Nm, p.sensor_noise_Nm;

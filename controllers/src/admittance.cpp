@@ -14,6 +14,7 @@ const ParamRows<AdmittanceConfig>& admittanceParamRows() {
       axis("inner_stiffness", &C::inner_stiffness, "inner loop K_in [N/m, N m/rad] (assumed)", true),
       axis("inner_damping", &C::inner_damping, "inner loop D_in [N s/m, N m s/rad] (assumed: 2 sqrt(Lambda K_in))",
            true),
+      aimRow(&C::target),
   };
   return rows;
 }
@@ -44,7 +45,8 @@ const Vector6& AdmittanceLaw::step(const TaskState& s) noexcept {
   ydot_ += T_ * yddot;
   y_ += T_ * ydot_;
   // x_d − x = y + (x_reset − x).
-  F_ = cfg_.inner_stiffness.cwiseProduct(y_ + s.error_K) + cfg_.inner_damping.cwiseProduct(ydot_ - s.xdot_K);
+  F_ = cfg_.inner_stiffness.cwiseProduct(y_ + aimError(s, cfg_.target)) +
+       cfg_.inner_damping.cwiseProduct(ydot_ - s.xdot_K);
   return F_;
 }
 

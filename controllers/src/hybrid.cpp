@@ -17,6 +17,7 @@ const ParamRows<HybridConfig>& hybridParamRows() {
       axis("integral_limit", &C::integral_limit, "clamp of the integral term [N, N m] (assumed)", true),
       axis("stiffness", &C::stiffness, "motion axes K [N/m, N m/rad] (libfranka example)", true),
       axis("damping", &C::damping, "motion axes D [N s/m, N m s/rad] (libfranka example: 2 sqrt(K))", true),
+      aimRow(&C::target),
   };
   return rows;
 }
@@ -48,7 +49,7 @@ const Vector6& HybridLaw::step(const TaskState& s) noexcept {
       integral_(i) = std::clamp(integral_(i) + cfg_.force_ki(i) * e * T_, -cfg_.integral_limit(i), cfg_.integral_limit(i));
       F_(i) = cfg_.feed(i) + cfg_.force_kp(i) * e + integral_(i) - cfg_.force_damping(i) * s.xdot_K(i);
     } else {
-      F_(i) = cfg_.stiffness(i) * s.error_K(i) - cfg_.damping(i) * s.xdot_K(i);
+      F_(i) = cfg_.stiffness(i) * aimError(s, cfg_.target)(i) - cfg_.damping(i) * s.xdot_K(i);
     }
   }
   return F_;

@@ -10,6 +10,7 @@ const ParamRows<ImpedanceConfig>& impedanceParamRows() {
       axis("stiffness", &C::stiffness, "K per task axis [N/m, N m/rad] (libfranka example; z: 0, the feed axis)", true),
       axis("damping", &C::damping, "D per task axis [N s/m, N m s/rad] (libfranka example: 2 sqrt(K))", true),
       axis("feed", &C::feed, "constant feed wrench [N, N m] (-20 N along z: the paper controllers' feed)"),
+      aimRow(&C::target),
   };
   return rows;
 }
@@ -24,12 +25,13 @@ ImpedanceLaw::ImpedanceLaw(const ImpedanceConfig& c) : cfg_(c) {
 }
 
 const Vector6& ImpedanceLaw::step(const TaskState& s) noexcept {
-  F_ = cfg_.stiffness.cwiseProduct(s.error_K) - cfg_.damping.cwiseProduct(s.xdot_K) + cfg_.feed;
+  F_ = cfg_.stiffness.cwiseProduct(aimError(s, cfg_.target)) - cfg_.damping.cwiseProduct(s.xdot_K) + cfg_.feed;
   return F_;
 }
 
 const Vector6& ImpedanceLaw::stepAbout(const TaskState& s, const Vector6& offset_K) noexcept {
-  F_ = cfg_.stiffness.cwiseProduct(s.error_K + offset_K) - cfg_.damping.cwiseProduct(s.xdot_K) + cfg_.feed;
+  F_ = cfg_.stiffness.cwiseProduct(aimError(s, cfg_.target) + offset_K) - cfg_.damping.cwiseProduct(s.xdot_K) +
+       cfg_.feed;
   return F_;
 }
 

@@ -41,7 +41,7 @@ const Vector6& SpiralSearchLaw::step(const TaskState& s) noexcept {
   // Sinking along the insertion axis: the pose error on z (reset minus actual).
   if (searching_ && s.error_K(2) >= cfg_.drop_m) {
     searching_ = false;
-    offset_.head<2>() = -s.error_K.head<2>();  // the set-point stays where the tool is
+    offset_.head<2>() = -aimError(s, cfg_.impedance.target).head<2>();  // the set-point stays where the tool is
   }
   if (searching_) {
     const double a = cfg_.pitch_m / (2 * M_PI);

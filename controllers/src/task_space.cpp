@@ -97,12 +97,21 @@ void TaskSpaceLayer::reset(const ControllerInput& first) {
   qd_.setZero();
   model_->compute(first.q_rad, Vector7::Zero(), *data_, RobotModel::kPoses);
   X_BT_ref_ = data_->X_BT;
+  has_target_ = first.has_hole_estimate;
+  X_BT_target_ = first.X_BT_hole_est;
   computeTaskRotation();
   t0_ = first.t_s;
   state_.t_s = 0.0;
   state_.F_ext_K = toTask(first.F_ext_S);
   state_.xdot_K.setZero();
   state_.error_K.setZero();
+  state_.target_error_K.setZero();
+  if (has_target_) {
+    Vector6 e_B;
+    e_B.head<3>() = X_BT_target_.translation() - data_->X_BT.translation();
+    e_B.tail<3>() = orientationError(X_BT_target_.linear(), data_->X_BT.linear());
+    state_.target_error_K = toK(e_B);
+  }
   passivity_.reset();
   diag_ = Diagnostics{};
 }
@@ -126,6 +135,14 @@ bool TaskSpaceLayer::sense(const ControllerInput& in) noexcept {
   err_B.head<3>() = X_BT_ref_.translation() - data_->X_BT.translation();
   err_B.tail<3>() = orientationError(X_BT_ref_.linear(), data_->X_BT.linear());
   state_.error_K = toK(err_B);
+  if (has_target_) {
+    Vector6 e_B;
+    e_B.head<3>() = X_BT_target_.translation() - data_->X_BT.translation();
+    e_B.tail<3>() = orientationError(X_BT_target_.linear(), data_->X_BT.linear());
+    state_.target_error_K = toK(e_B);
+  } else {
+    state_.target_error_K = state_.error_K;
+  }
   state_.F_ext_K = toTask(in.F_ext_S);
   return true;
 }

@@ -11,8 +11,20 @@
 #include "fitbench/scenes/ik.h"
 #include "fitbench/scenes/force_elements.h"
 #include "fitbench/common/input_error.h"
+#include "fitbench/common/random.h"
 
 namespace fitbench::scenes {
+
+Isometry3 estimateHolePose(const Isometry3& X_WH, const LocalizationConfig& loc) {
+  Rng rng(Rng(loc.seed ^ 0x10CA11CA710ULL).next());  // its own stream of the seed
+  const double dx = loc.position_sigma_m * rng.normal(), dy = loc.position_sigma_m * rng.normal();
+  const double ax = loc.tilt_sigma_rad * rng.normal(), ay = loc.tilt_sigma_rad * rng.normal();
+  Isometry3 X = X_WH;
+  X.translation() = X_WH * Vector3(dx, dy, 0);
+  X.linear() = X_WH.linear() *
+               (Eigen::AngleAxisd(ax, Vector3::UnitX()) * Eigen::AngleAxisd(ay, Vector3::UnitY())).toRotationMatrix();
+  return X;
+}
 
 PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) {
   if (!std::isfinite(config.approach_m) || config.approach_m <= -config.parts.hole_depth_m)
@@ -71,6 +83,13 @@ PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) 
                    config.X_WH.linear() * Eigen::AngleAxisd(config.yaw_rad, Vector3::UnitZ()).toRotationMatrix();
   X_WP0.translation() = config.X_WH * Vector3(config.offset_m.x(), config.offset_m.y(), config.approach_m);
   const Isometry3 X_BT0 = sc.arm.X_WB.inverse() * X_WP0 * X_TP.inverse();
+  // The goal as the cell localized it: the part coaxial with the estimated hole,
+  // its tip at the entry, turned as it starts.
+  const Isometry3 X_WH_est = estimateHolePose(config.X_WH, config.localization);
+  Isometry3 X_WP_goal = X_WH_est;
+  X_WP_goal.linear() = X_WH_est.linear() * Eigen::AngleAxisd(config.yaw_rad, Vector3::UnitZ()).toRotationMatrix();
+  sc.has_hole_estimate = true;
+  sc.X_BT_hole_est = sc.arm.X_WB.inverse() * X_WP_goal * X_TP.inverse();
   sc.arm.q0_rad = solveIk(model, X_BT0, config.q_seed);
   for (int j = 0; j < 7; ++j)
     for (int k = 0; k < std::abs(config.q0_ulp(j)); ++k)

@@ -371,6 +371,12 @@ std::vector<SceneSection> makeSections() {
          if (c.drive.rate_rad_s == 0) r.fail(child(n, "rate_rad_s"), "drive.rate_rad_s", "must be non-zero");
        },
        ""});
+  s.push_back({"localization",
+               {number("localization.position_sigma_m", [](C& c) -> double& { return c.localization.position_sigma_m; },
+                       0, 0.01, false, "m", "sigma of the hole estimate's lateral error per axis (assumed: 33 um)"),
+                number("localization.tilt_sigma_rad", [](C& c) -> double& { return c.localization.tilt_sigma_rad; }, 0,
+                       0.1, false, "rad", "sigma of its tilt error per axis (assumed: 0.1 mrad)")},
+               {}, nullptr, ""});
   s.push_back({"encoders",
                {wholeNumber("encoders.counts_per_rev", [](C& c) -> double& { return c.sim.encoders.counts_per_rev; }, 0,
                             4294967296.0, "0: exact angles", 524288.0)},

@@ -60,6 +60,8 @@ controllers::ControllerInput Simulation::sense() {
   const Vector7 q = arm_->encoderAngles();
   for (int i = 0; i < kNumJoints; ++i) in.q_rad(i) = quantizeAngle(q(i), config_.encoders.counts_per_rev);
   in.F_ext_S = sensor_->reading_S();
+  in.has_hole_estimate = config_.has_hole_estimate;
+  in.X_BT_hole_est = config_.X_BT_hole_est;
   if (config_.compensate_tool_gravity) {
     // As on a real robot: orientation from the encoders through the model.
     model_->compute(in.q_rad, Vector7::Zero(), *sense_data_, controllers::RobotModel::kPoses);

@@ -489,6 +489,73 @@ TEST(ParamRows, ALawExtendingAZooLawNamesEachParameterOnce) {
   EXPECT_THROW(reg.create("test_pd_damping", negative, model(), 1e-3), ConfigError);
 }
 
+// The hole estimate reaches the laws through the input: with target: hole the
+// impedance's spring pulls towards the localized goal (1 mm along base x: 150 N/m
+// x 1 mm), with target: reset it holds the pose at reset; the zero-wrench laws,
+// which need no target, command the same torques with or without an estimate.
+TEST(HoleEstimate, ReachesTheLawsThatAimAtTheHoleAndOnlyThem) {
+  ControllerInput in = inputAt(0);
+  in.t_s = 0;
+  in.F_ext_S.setZero();
+  auto data = model()->createData();
+  model()->compute(in.q_rad, Vector7::Zero(), *data, RobotModel::kPoses);
+  in.has_hole_estimate = true;
+  in.X_BT_hole_est = data->X_BT;
+  in.X_BT_hole_est.translation().x() += 1e-3;
+  auto commandX = [&](const std::string& target) {
+    Params p;
+    p.setString("target", target);
+    p.set("damping", std::vector<double>(6, 0.0));
+    p.set("feed", std::vector<double>(6, 0.0));
+    auto c = ControllerRegistry::instance().create("impedance", p, model(), 1e-3);
+    c->reset(in);
+    ControllerInput next = in;
+    next.t_s = 1e-3;
+    Vector7 tau;
+    EXPECT_EQ(c->update(next, tau), UpdateStatus::kOk);
+    return c->diagnostics()->F_cmd_K;
+  };
+  const Vector6 hole = commandX("hole"), reset = commandX("reset");
+  EXPECT_NEAR(hole(0), 150 * 1e-3, 1e-9) << hole.transpose();
+  EXPECT_NEAR(hole.tail<5>().norm(), 0, 1e-9) << hole.transpose();
+  EXPECT_NEAR(reset.norm(), 0, 1e-9) << reset.transpose();
+  // No estimate: target hole is target reset.
+  ControllerInput none = in;
+  none.has_hole_estimate = false;
+  for (const char* law : {"impedance", "hybrid", "admittance", "spiral_search"}) {
+    Params p;
+    p.setString("target", "hole");
+    auto a = ControllerRegistry::instance().create(law, p, model(), 1e-3);
+    auto b = ControllerRegistry::instance().create(law, {}, model(), 1e-3);
+    a->reset(none);
+    b->reset(none);
+    for (int k = 1; k < 50; ++k) {
+      ControllerInput x = inputAt(k);
+      Vector7 ta, tb;
+      a->update(x, ta);
+      b->update(x, tb);
+      ASSERT_EQ(ta, tb) << law << " cycle " << k;
+    }
+  }
+  // The zero-wrench laws ignore it.
+  auto a = ControllerRegistry::instance().create("dwdob", {}, model(), 1e-3);
+  auto b = ControllerRegistry::instance().create("dwdob", {}, model(), 1e-3);
+  a->reset(inputAt(0));
+  ControllerInput first = inputAt(0);
+  first.has_hole_estimate = true;
+  first.X_BT_hole_est = in.X_BT_hole_est;
+  b->reset(first);
+  for (int k = 1; k < 50; ++k) {
+    ControllerInput x = inputAt(k), y = inputAt(k);
+    y.has_hole_estimate = true;
+    y.X_BT_hole_est = in.X_BT_hole_est;
+    Vector7 ta, tb;
+    a->update(x, ta);
+    b->update(y, tb);
+    ASSERT_EQ(ta, tb) << "dwdob cycle " << k;
+  }
+}
+
 TEST(TaskLaws, BadValuesAreRejectedNamingTheField) {
   const std::vector<std::tuple<std::string, std::string, std::vector<double>>> cases = {
       {"impedance", "stiffness", {1, 2, 3}},        {"impedance", "damping", {1, 1, 1, 1, 1, -1}},

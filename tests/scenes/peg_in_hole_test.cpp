@@ -4,6 +4,8 @@
 // scripted driver's µm-level hold assumes an exact model.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
@@ -12,6 +14,12 @@
 
 namespace fitbench::scenes {
 namespace {
+
+// The rotation vector of R (its angle times its axis).
+Vector3 orientationErrorOf(const Matrix3& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
 
 PegInHoleConfig physicsConfig(const std::string& fit, meshes::Realization r = meshes::Realization::kMid) {
   PegInHoleConfig cfg;
@@ -235,6 +243,68 @@ TEST(PegInHole, TiltedPegJamsByTwoPointContactAsWhitneyPredicts) {
   const double l = z_rim / f_rim - z_tip / f_tip;
   const double c_d = 2 * scene.parts().radial_clearance_m;
   EXPECT_NEAR(l, c_d / 0.02, 0.5 * c_d / 0.02) << "contact spacing";
+}
+
+// The hole estimate: the true pose plus an error of the stated size, one per
+// seed; at sigma 0 the pose itself.
+TEST(Localization, TheEstimateIsTheTruePosePlusADrawnErrorOfItsSigma) {
+  Isometry3 X_WH = Isometry3::Identity();
+  X_WH.linear() = Eigen::AngleAxisd(0.3, Vector3::UnitZ()).toRotationMatrix();
+  X_WH.translation() = Vector3(-0.2, -0.3, 0.2);
+  LocalizationConfig loc;
+  loc.position_sigma_m = 1e-4;
+  loc.tilt_sigma_rad = 2e-3;
+  const int n = 4000;
+  double sx = 0, sxx = 0, sz = 0, st = 0, stt = 0;
+  for (int k = 0; k < n; ++k) {
+    loc.seed = static_cast<std::uint64_t>(k);
+    const Isometry3 E = estimateHolePose(X_WH, loc);
+    const Vector3 d_H = X_WH.linear().transpose() * (E.translation() - X_WH.translation());
+    sx += d_H.x();
+    sxx += d_H.x() * d_H.x();
+    sz += std::abs(d_H.z());
+    const Vector3 r = orientationErrorOf(X_WH.linear().transpose() * E.linear());
+    st += r.x();
+    stt += r.x() * r.x();
+  }
+  const double mx = sx / n, mt = st / n;
+  EXPECT_NEAR(mx, 0, 4 * 1e-4 / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(sxx / n - mx * mx), 1e-4, 0.05 * 1e-4);  // SE of sigma: 1.1 %
+  EXPECT_LT(sz / n, 1e-15);                                     // no error along the axis
+  EXPECT_NEAR(mt, 0, 4 * 2e-3 / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(stt / n - mt * mt), 2e-3, 0.05 * 2e-3);
+  loc.seed = 7;
+  EXPECT_TRUE(estimateHolePose(X_WH, loc).isApprox(estimateHolePose(X_WH, loc), 0));
+  loc.position_sigma_m = loc.tilt_sigma_rad = 0;
+  EXPECT_TRUE(estimateHolePose(X_WH, loc).isApprox(X_WH, 1e-15));
+}
+
+// Every controller input carries the goal pose from the estimate: at sigma 0 and a
+// coaxial start at the entry it is the start pose; a start 1 mm aside leaves the
+// goal at the hole (1 mm back along world x).
+TEST(Localization, EveryControllerInputCarriesTheGoalFromTheEstimate) {
+  auto goalMinusStart = [](double offset_x) {
+    PegInHoleConfig cfg = physicsConfig("H7/h6");
+    cfg.localization.position_sigma_m = cfg.localization.tilt_sigma_rad = 0;
+    cfg.approach_m = 0;
+    cfg.misalign_rad.setZero();
+    cfg.offset_m = Eigen::Vector2d(offset_x, 0);
+    PegInHoleScene scene(cfg);
+    const controllers::ControllerInput in = scene.sim().sense();
+    EXPECT_TRUE(in.has_hole_estimate);
+    auto data = scene.sim().controllerModel()->createData();
+    scene.sim().controllerModel()->compute(in.q_rad, Vector7::Zero(), *data, controllers::RobotModel::kPoses);
+    const Isometry3 X_WB = cfg.sim.arm.X_WB;
+    Vector6 d;
+    d.head<3>() = X_WB.linear() * (in.X_BT_hole_est.translation() - data->X_BT.translation());
+    d.tail<3>() = orientationErrorOf(in.X_BT_hole_est.linear() * data->X_BT.linear().transpose());
+    return d;
+  };
+  const Vector6 coaxial = goalMinusStart(0), aside = goalMinusStart(1e-3);
+  EXPECT_LT(coaxial.norm(), 1e-6) << coaxial.transpose();  // the IK's accuracy
+  EXPECT_NEAR(aside(0), -1e-3, 1e-6) << aside.transpose();
+  EXPECT_LT(aside.segment<2>(1).norm(), 1e-6) << aside.transpose();
+  EXPECT_LT(aside.tail<3>().norm(), 1e-5) << aside.transpose();
 }
 
 }  // namespace

@@ -26,6 +26,13 @@ struct ControllerInput {
   // Wrench the environment exerts on the robot through the tool, at the origin of
   // the sensor frame S, expressed in S, tool gravity compensated. [N,N,N,Nm,Nm,Nm]
   Vector6 F_ext_S = Vector6::Zero();
+  // The hole as the cell localized it (the scene's `localization:`, the true pose
+  // plus the episode's error): the TCP pose, in the base frame B, at which the
+  // part would sit coaxial with the estimated hole with its tip at the entry.
+  // Constant over an episode; has_hole_estimate false: none is given. A law that
+  // needs a target takes it (task-space laws: TaskState::target_error_K).
+  bool has_hole_estimate = false;
+  Isometry3 X_BT_hole_est = Isometry3::Identity();
 };
 
 enum class UpdateStatus { kOk = 0, kModelFailure, kNonFinite };

@@ -28,6 +28,7 @@ struct HybridConfig {
   Vector6 stiffness = (Vector6() << 150, 150, 150, 10, 10, 10).finished();  // motion axes [N/m, N m/rad]
   Vector6 damping = (Vector6() << 24.49489742783178, 24.49489742783178, 24.49489742783178, 6.324555320336759,
                      6.324555320336759, 6.324555320336759).finished();
+  Aim target = Aim::kReset;  // the motion set-point: the pose at reset, or the localized hole
 };
 
 class HybridLaw final : public TaskSpaceLaw {

@@ -19,6 +19,7 @@ struct ImpedanceConfig {
                      2 * 3.1622776601683795, 2 * 3.1622776601683795, 2 * 3.1622776601683795)
                         .finished();                                       // 2√K [N s/m, N m s/rad]
   Vector6 feed = (Vector6() << 0, 0, -20, 0, 0, 0).finished();            // [N, N m]
+  Aim target = Aim::kReset;                                                // x_d: the pose at reset, or the hole
 };
 
 class ImpedanceLaw final : public TaskSpaceLaw {

@@ -7,7 +7,8 @@
 //   q̇ = H₁(q) (filtered differentiator), ẋ_K = R_KB J q̇,
 //   F_ext_K: the sensor wrench moved from S to T and rotated into K,
 //   e_K: pose error, reference (the pose at reset) minus actual, rotation as a
-//        rotation vector,
+//        rotation vector; the same against the localized hole's goal pose
+//        (ControllerInput::X_BT_hole_est) for the laws that aim at the hole,
 //   Λ_K: the task inertia rotated into K,
 //   τ = Jᵀ (F_B − Λ J̇q̇) + g + c + Nᵀ τ₀,  Nᵀ = I − Jᵀ Λ J M⁻¹,
 //   τ₀ = K₀ (q_reset − q) − D₀ q̇ (posture of the redundant seventh joint).
@@ -67,8 +68,22 @@ struct TaskState {
   Vector6 F_ext_K = Vector6::Zero();    // the environment's wrench on the robot, at T
   Vector6 xdot_K = Vector6::Zero();     // task velocity estimate
   Vector6 error_K = Vector6::Zero();    // pose at reset minus actual pose
+  // The localized hole's goal pose (ControllerInput::X_BT_hole_est) minus the
+  // actual pose; error_K when no estimate is given.
+  Vector6 target_error_K = Vector6::Zero();
   Matrix6 Lambda_K = Matrix6::Identity();  // task inertia estimate
 };
+
+// What a law with a set-point aims at: the pose at reset, or the localized
+// hole's goal pose (the same when the scene gives no estimate).
+enum class Aim { kReset, kHole };
+inline const Vector6& aimError(const TaskState& s, Aim a) { return a == Aim::kHole ? s.target_error_K : s.error_K; }
+template <class Config>
+ParamRow<Config> aimRow(Aim Config::*member) {
+  return choice("target", member, {{"reset", Aim::kReset}, {"hole", Aim::kHole}},
+                "the set-point: reset (the pose at reset) or hole (the localized hole's goal pose, "
+                "ControllerInput::X_BT_hole_est)");
+}
 
 // A task-space law: TaskState in, task wrench on the robot (in K) out.
 class TaskSpaceLaw {
@@ -134,6 +149,8 @@ class TaskSpaceLayer {
   Vector7 qd_ = Vector7::Zero();
   Vector7 q_ref_ = Vector7::Zero();
   Isometry3 X_BT_ref_ = Isometry3::Identity();
+  bool has_target_ = false;
+  Isometry3 X_BT_target_ = Isometry3::Identity();
   Matrix3 R_BK_ = Matrix3::Identity();
   double t0_ = 0.0;
 };

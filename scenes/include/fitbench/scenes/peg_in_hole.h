@@ -35,6 +35,20 @@ struct ScrewDrive {
   ThreadingLimits limits;
 };
 
+// What the cell knows of the hole (scene section `localization:`): the true pose
+// plus an error drawn per episode, N(0, σ²) on each of the hole's lateral axes and
+// tilts. The defaults are assumed, as the start perturbation's: σ = 33 µm, a third
+// of the Panda's ±0.1 mm ISO 9283 pose repeatability (Franka datasheet) as a
+// touch-probing error, and 0.1 mrad, 0.1 mm over the 0.85 m reach.
+struct LocalizationConfig {
+  double position_sigma_m = 33e-6;
+  double tilt_sigma_rad = 1e-4;
+  std::uint64_t seed = 0;  // the episode's (bench: from its seed)
+};
+// The estimated hole pose: X_WH with the error of `loc`'s seed (the same seed, the
+// same error).
+Isometry3 estimateHolePose(const Isometry3& X_WH, const LocalizationConfig& loc);
+
 struct PegInHoleConfig {
   PegInHoleConfig() {
     sim.loop.substeps = 1;         // 1 ms physics steps: docs/contact.md, "Faster settings"
@@ -49,6 +63,7 @@ struct PegInHoleConfig {
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();   // initial lateral tip offset (world x, y)
   Eigen::Vector2d misalign_rad = Eigen::Vector2d::Zero();  // initial tilt about world x, y
   double yaw_rad = 0;               // initial rotation of the part about its own axis
+  LocalizationConfig localization;  // the estimate of X_WH controllers receive
   // The seating phase's driver (docs/scenes.md, "Start of an episode"): the scripted stiff
   // hold (rigid joints), or an impedance hold of the start pose feeding the push
   // (the task-space layer: x, y and the rotations on hold), which flexible joints

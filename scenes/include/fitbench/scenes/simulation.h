@@ -43,6 +43,9 @@ struct SimulationConfig {
   bool compensate_tool_gravity = true;
   bool payload_known = true;                 // the controller model includes the payload
   controllers::ModelError model_error;       // the controller model's deliberate error
+  // The localized hole, as every ControllerInput carries it (controller.h).
+  bool has_hole_estimate = false;
+  Isometry3 X_BT_hole_est = Isometry3::Identity();
 };
 
 class Simulation {
