@@ -277,6 +277,8 @@ def traced_group_figures(rows, out, figures):
         traced = [(r, t) for r, t in traced if t]
         if not traced:
             continue
+        for _, t in traced:  # |F| once per trace
+            t["F_N"] = [math.sqrt(x * x + y * y + z * z) for x, y, z in zip(t["Fx_N"], t["Fy_N"], t["Fz_N"])]
         variants = controllers_in([r for r, _ in traced])
         start = lambda r: (float(r["misalign_x_rad"]), float(r["misalign_y_rad"]))
         starts = sorted({start(r) for r, _ in traced})
@@ -285,15 +287,13 @@ def traced_group_figures(rows, out, figures):
         ncol = min(4, len(variants))
         blocks = (len(variants) + ncol - 1) // ncol
         fig, axes = plt.subplots(2 * blocks, ncol, figsize=(3.8 * ncol + 2.2, 4.2 * blocks + 0.6), squeeze=False)
-        f_max = max(max(math.sqrt(x * x + y * y + z * z) for x, y, z in zip(t["Fx_N"], t["Fy_N"], t["Fz_N"]))
-                    for _, t in traced)
+        f_max = max(max(t["F_N"]) for _, t in traced)
         ends = []
         for j, v in enumerate(variants):
             top, bottom = axes[2 * (j // ncol)][j % ncol], axes[2 * (j // ncol) + 1][j % ncol]
             mine = [(r, t) for r, t in traced if name(r) == v]
             for r, t in mine:
-                f = [math.sqrt(x * x + y * y + z * z) for x, y, z in zip(t["Fx_N"], t["Fy_N"], t["Fz_N"])]
-                top.plot(t["t_s"], f, lw=0.9, color=colour[start(r)])
+                top.plot(t["t_s"], t["F_N"], lw=0.9, color=colour[start(r)])
                 bottom.plot(t["t_s"], [1e3 * d for d in t["depth_m"]], lw=0.9, color=colour[start(r)])
             t_end = max(activity_end(r, t) for r, t in mine)
             t_end = min(t_end * 1.15 + 0.02, max(t["t_s"][-1] for _, t in mine))
@@ -328,11 +328,9 @@ def traced_group_figures(rows, out, figures):
 
 
 def activity_end(r, t):
-    """When a trace stops changing: the last time its |F| is more than 5 % of its
-    range from its final value, or its depth more than 1 % (at least 1 µm)."""
-    ts = t["t_s"]
-    f = [math.sqrt(x * x + y * y + z * z) for x, y, z in zip(t["Fx_N"], t["Fy_N"], t["Fz_N"])]
-    d = t["depth_m"]
+    """When a trace stops changing: the last time its |F| (F_N) is more than 5 %
+    of its range from its final value, or its depth more than 1 % (at least 1 µm)."""
+    ts, f, d = t["t_s"], t["F_N"], t["depth_m"]
     tol_f = 0.05 * (max(f) - min(f)) + 1e-9
     tol_d = max(0.01 * (max(d) - min(d)), 1e-6)
     last = 0.0

@@ -152,14 +152,17 @@ std::string startOf(const StoredEpisode& e) {
 
 using Group = BoardGroup;
 
-// The wrench limit of an episode's rules (its configuration), else the paper's.
-double ruleOf(const StoredEpisode& e, const char* name, double fallback) {
+// The e-stop's limits of an episode's rules (its configuration), else the paper's.
+std::pair<double, double> estopLimits(const StoredEpisode& e) {
+  std::pair<double, double> l{90.0, 5.0};
   try {
     const YAML::Node j = YAML::Load(e.config_json);
-    if (j["rules"] && j["rules"][name]) return j["rules"][name].as<double>();
+    const YAML::Node r = j.IsMap() ? j["rules"] : YAML::Node();
+    if (r && r.IsMap() && r["estop_force_N"]) l.first = r["estop_force_N"].as<double>();
+    if (r && r.IsMap() && r["estop_torque_Nm"]) l.second = r["estop_torque_Nm"].as<double>();
   } catch (const YAML::Exception&) {
   }
-  return fallback;
+  return l;
 }
 
 }  // namespace
@@ -172,7 +175,7 @@ std::string outcomeLabel(const StoredEpisode& e) {
   if (fp != std::string::npos) f = std::strtod(e.reason.c_str() + fp + 6, nullptr);
   if (tp != std::string::npos) t = std::strtod(e.reason.c_str() + tp + 6, nullptr);
   if (!std::isfinite(f) || !std::isfinite(t)) return "estop";
-  const double lf = ruleOf(e, "estop_force_N", 90.0), lt = ruleOf(e, "estop_torque_Nm", 5.0);
+  const auto [lf, lt] = estopLimits(e);
   const bool over_f = f > lf, over_t = t > lt;
   if (over_f || over_t) return over_f && over_t ? "estop(F+T)" : over_f ? "estop(F)" : "estop(T)";
   // Printed at the limit (|T| = 5.00 for 5.004): the one nearer its limit tripped.

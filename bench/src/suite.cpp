@@ -309,6 +309,26 @@ void addDrawnStarts(const Reader& c, std::map<std::string, YAML::Node>& kv, cons
   }
 }
 
+// The entries of the mapping kv[key] that `isDimension(name, value)` picks become
+// dimensions (PREFIX + name, over the value's elements); the rest stay kv[key].
+template <class Pick>
+void liftDimensions(std::map<std::string, YAML::Node>& kv, const std::string& key, const std::string& prefix, Dims& dims,
+                    Pick isDimension) {
+  const auto it = kv.find(key);
+  if (it == kv.end() || !it->second.IsMap()) return;
+  YAML::Node fixed(YAML::NodeType::Map);
+  for (const auto& e : it->second) {
+    if (isDimension(e.first.Scalar(), e.second))
+      dims.emplace_back(prefix + e.first.Scalar(), std::vector<YAML::Node>(e.second.begin(), e.second.end()));
+    else
+      fixed[e.first.Scalar()] = e.second;
+  }
+  if (fixed.size() > 0)
+    kv[key] = fixed;
+  else
+    kv.erase(it);
+}
+
 // Expands a sweep mapping: list-valued keys are dimensions, others are constants.
 void expandSweep(const Reader& c, const YAML::Node& n, const std::string& where, const EpisodeOptions& base,
                  const Extras& base_extras, const std::map<std::string, YAML::Node>& default_draws,
@@ -320,40 +340,18 @@ void expandSweep(const Reader& c, const YAML::Node& n, const std::string& where,
   std::map<std::string, YAML::Node> constants;
   // `set:` in a sweep: every override with a list value is a dimension of its own
   // (a list-valued scene key is swept as a list of lists).
-  if (auto it = kv.find("set"); it != kv.end() && it->second.IsMap()) {
-    YAML::Node fixed(YAML::NodeType::Map);
-    for (const auto& e : it->second) {
-      const std::string key = e.first.Scalar();
-      if (e.second.IsSequence()) {
-        if (e.second.size() == 0) c.fail(e.second, where + ".set." + key, "empty list");
-        dims.emplace_back(kSetPrefix + key, std::vector<YAML::Node>(e.second.begin(), e.second.end()));
-      } else {
-        fixed[key] = e.second;
-      }
-    }
-    if (fixed.size() > 0)
-      kv["set"] = fixed;
-    else
-      kv.erase(it);
-  }
+  liftDimensions(kv, "set", kSetPrefix, dims, [&](const std::string& key, const YAML::Node& v) {
+    if (!v.IsSequence()) return false;
+    if (v.size() == 0) c.fail(v, where + ".set." + key, "empty list");
+    return true;
+  });
   // `params:` in a sweep: a parameter given a list of lists is a dimension over
   // them (a vector parameter's values); a list of numbers stays one vector value.
-  if (auto it = kv.find("params"); it != kv.end() && it->second.IsMap()) {
-    YAML::Node fixed(YAML::NodeType::Map);
-    for (const auto& e : it->second) {
-      const YAML::Node& v = e.second;
-      bool lists = v.IsSequence() && v.size() > 0;
-      for (std::size_t i = 0; lists && i < v.size(); ++i) lists = v[i].IsSequence();
-      if (lists)
-        dims.emplace_back(kParamPrefix + e.first.Scalar(), std::vector<YAML::Node>(v.begin(), v.end()));
-      else
-        fixed[e.first.Scalar()] = v;
-    }
-    if (fixed.size() > 0)
-      kv["params"] = fixed;
-    else
-      kv.erase(it);
-  }
+  liftDimensions(kv, "params", kParamPrefix, dims, [](const std::string&, const YAML::Node& v) {
+    bool lists = v.IsSequence() && v.size() > 0;
+    for (std::size_t i = 0; lists && i < v.size(); ++i) lists = v[i].IsSequence();
+    return lists;
+  });
   for (const auto& [k, v] : kv) {
     // params.KEY: [a, b, ...] sweeps KEY over the list's elements, whatever their shape.
     const bool is_list = v.IsSequence() && (k.rfind(kParamPrefix, 0) == 0 || !kVectorKeys.count(k) ||

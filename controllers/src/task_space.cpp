@@ -105,15 +105,16 @@ void TaskSpaceLayer::reset(const ControllerInput& first) {
   state_.F_ext_K = toTask(first.F_ext_S);
   state_.xdot_K.setZero();
   state_.error_K.setZero();
-  state_.target_error_K.setZero();
-  if (has_target_) {
-    Vector6 e_B;
-    e_B.head<3>() = X_BT_target_.translation() - data_->X_BT.translation();
-    e_B.tail<3>() = orientationError(X_BT_target_.linear(), data_->X_BT.linear());
-    state_.target_error_K = toK(e_B);
-  }
+  state_.target_error_K = has_target_ && aims_at_hole_ ? poseError(X_BT_target_) : Vector6::Zero();
   passivity_.reset();
   diag_ = Diagnostics{};
+}
+
+Vector6 TaskSpaceLayer::poseError(const Isometry3& X_BT_ref) const {
+  Vector6 e_B;
+  e_B.head<3>() = X_BT_ref.translation() - data_->X_BT.translation();
+  e_B.tail<3>() = orientationError(X_BT_ref.linear(), data_->X_BT.linear());
+  return toK(e_B);
 }
 
 bool TaskSpaceLayer::sense(const ControllerInput& in) noexcept {
@@ -131,18 +132,8 @@ bool TaskSpaceLayer::sense(const ControllerInput& in) noexcept {
       for (int c = 0; c < 2; ++c)
         state_.Lambda_K.block<3, 3>(3 * r, 3 * c) = R_BK_.transpose() * data_->Lambda.block<3, 3>(3 * r, 3 * c) * R_BK_;
   }
-  Vector6 err_B;
-  err_B.head<3>() = X_BT_ref_.translation() - data_->X_BT.translation();
-  err_B.tail<3>() = orientationError(X_BT_ref_.linear(), data_->X_BT.linear());
-  state_.error_K = toK(err_B);
-  if (has_target_) {
-    Vector6 e_B;
-    e_B.head<3>() = X_BT_target_.translation() - data_->X_BT.translation();
-    e_B.tail<3>() = orientationError(X_BT_target_.linear(), data_->X_BT.linear());
-    state_.target_error_K = toK(e_B);
-  } else {
-    state_.target_error_K = state_.error_K;
-  }
+  state_.error_K = poseError(X_BT_ref_);
+  state_.target_error_K = has_target_ && aims_at_hole_ ? poseError(X_BT_target_) : state_.error_K;
   state_.F_ext_K = toTask(in.F_ext_S);
   return true;
 }
@@ -173,6 +164,7 @@ TaskSpaceController::TaskSpaceController(std::shared_ptr<const RobotModel> model
                                          std::unique_ptr<TaskSpaceLaw> law, double period_s)
     : layer_(std::move(model), options, period_s), law_(std::move(law)) {
   if (!law_) throw ConfigError("task-space controller without a law");
+  layer_.setAimsAtHole(law_->aimsAtHole());
 }
 
 void TaskSpaceController::reset(const ControllerInput& first) {

@@ -108,6 +108,15 @@ Isometry3 pose(const Eigen::VectorXd& xyz, const Eigen::VectorXd& rpy) {
   return X;
 }
 
+// Which side of the gear a joint element sits on: link or motor.
+SceneField jointSide(const char* field, JointSide JointCompliance::*member) {
+  return {keyOf(field), {nullptr, 0, 0, false, "", ""},
+          [member, k = keyOf(field)](const YamlReader& r, const YAML::Node& n, SceneContext&, C& c) {
+            auto& j = c.sim.arm.compliance.joint;
+            j.*member = side(r, n, "compliance.joint", k, j.*member);
+          }};
+}
+
 // Gear stiffness per joint, one list per parameter (K1 ... T2).
 SceneField gear(const char* field, double GearStiffness::*member, double hi, const char* unit) {
   return {keyOf(field), Range{field, 0, hi, true, unit, member == &GearStiffness::T1_Nm ? "each joint; T1 < T2" : "each joint"},
@@ -158,7 +167,9 @@ std::vector<SceneSection> makeSections() {
                            r.fail(child(n, "urdf").IsDefined() ? child(n, "urdf") : n, "robot.urdf",
                                   "no such file '" + c.sim.arm.urdf_path + "'");
                        }),
-                customNumber("robot.base_xyz", -10, 10, false, "m", "each component", [](const YamlReader&, const YAML::Node&, SceneContext&, C&) {}),
+                // base_xyz and base_rpy are one pose: both read by base_rpy's row.
+                customNumber("robot.base_xyz", -10, 10, false, "m", "each component",
+                             [](const YamlReader&, const YAML::Node&, SceneContext&, C&) {}),
                 customNumber("robot.base_rpy", -kPi, kPi, false, "rad", "each component",
                              [](const YamlReader& r, const YAML::Node& n, SceneContext&, C& c) {
                                c.sim.arm.X_WB = pose(r.vec(n, "robot", "base_xyz", Eigen::Vector3d::Zero()),
@@ -168,7 +179,8 @@ std::vector<SceneSection> makeSections() {
                 flag("robot.payload_known", [](C& c) -> bool& { return c.sim.payload_known; }, true)},
                {}, nullptr, ""});
   s.push_back({"fixture",
-               {customNumber("fixture.hole_xyz", -2, 2, false, "m", "each component; the Panda reaches 0.855 m",
+               {// hole_xyz and hole_rpy are one pose: both read by hole_rpy's row.
+                customNumber("fixture.hole_xyz", -2, 2, false, "m", "each component; the Panda reaches 0.855 m",
                              [](const YamlReader&, const YAML::Node&, SceneContext&, C&) {}),
                 customNumber("fixture.hole_rpy", -kPi, kPi, false, "rad", "each component",
                              [](const YamlReader& r, const YAML::Node& n, SceneContext&, C& c) {
@@ -414,19 +426,11 @@ std::vector<SceneSection> makeSections() {
         vector<Vector7>("compliance.joint.rotor_inertia_kg_m2",
                         [](C& c) -> Vector7& { return c.sim.arm.compliance.joint.rotor_inertia_kg_m2; }, 0, 100, true,
                         "kg m^2", "each joint, reflected through the gear"),
-        custom("friction_side",
-               [](const YamlReader& r, const YAML::Node& n, SceneContext&, C& c) {
-                 auto& j = c.sim.arm.compliance.joint;
-                 j.friction_side = side(r, n, "compliance.joint", "friction_side", j.friction_side);
-               }),
+        jointSide("compliance.joint.friction_side", &JointCompliance::friction_side),
         vector<Vector7>("compliance.joint.link_damping_Nm_s_rad",
                         [](C& c) -> Vector7& { return c.sim.arm.compliance.joint.link_damping_Nms_rad; }, 0, 1000, false,
                         "N m s/rad", "each joint: links to ground"),
-        custom("encoder_side",
-               [](const YamlReader& r, const YAML::Node& n, SceneContext&, C& c) {
-                 auto& j = c.sim.arm.compliance.joint;
-                 j.encoder_side = side(r, n, "compliance.joint", "encoder_side", j.encoder_side);
-               }),
+        jointSide("compliance.joint.encoder_side", &JointCompliance::encoder_side),
         gear("compliance.joint.K1_Nm_rad", &GearStiffness::K1_Nm_rad, 1e8, "N m/rad"),
         gear("compliance.joint.K2_Nm_rad", &GearStiffness::K2_Nm_rad, 1e8, "N m/rad"),
         gear("compliance.joint.K3_Nm_rad", &GearStiffness::K3_Nm_rad, 1e8, "N m/rad"),

@@ -38,6 +38,8 @@ class AdmittanceLaw final : public TaskSpaceLaw {
   const Vector6& displacement() const { return y_; }
   const Vector6& rate() const { return ydot_; }
 
+  bool aimsAtHole() const override { return cfg_.target == Aim::kHole; }
+
  private:
   AdmittanceConfig cfg_;
   double T_;

@@ -39,6 +39,8 @@ class HybridLaw final : public TaskSpaceLaw {
   const Vector6& sourceWrench() const override { return source_; }
   const Vector6& integral() const { return integral_; }  // k_I ∫ e dt (clamped) [N, N m]
 
+  bool aimsAtHole() const override { return cfg_.target == Aim::kHole; }
+
  private:
   HybridConfig cfg_;
   double T_;

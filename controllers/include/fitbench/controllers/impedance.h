@@ -32,6 +32,8 @@ class ImpedanceLaw final : public TaskSpaceLaw {
   const Vector6& stepAbout(const TaskState& s, const Vector6& offset_K) noexcept;
   const ImpedanceConfig& config() const { return cfg_; }
 
+  bool aimsAtHole() const override { return cfg_.target == Aim::kHole; }
+
  private:
   ImpedanceConfig cfg_;
   Vector6 F_ = Vector6::Zero();

@@ -27,6 +27,8 @@ class PassivityControlLaw final : public TaskSpaceLaw {
   const Vector6& observedEnergy() const { return E_; }  // [J] per axis
   const Vector6& damping() const { return alpha_; }     // the damper this cycle
 
+  bool aimsAtHole() const override { return inner_->aimsAtHole(); }
+
  private:
   std::unique_ptr<TaskSpaceLaw> inner_;
   Vector6 alpha_max_;

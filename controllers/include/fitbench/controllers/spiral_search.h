@@ -34,6 +34,8 @@ class SpiralSearchLaw final : public TaskSpaceLaw {
   double angle_rad() const { return theta_; }
   const Vector6& setPointOffset() const { return offset_; }  // x_d − x_reset in K
 
+  bool aimsAtHole() const override { return cfg_.impedance.target == Aim::kHole; }
+
  private:
   SpiralSearchConfig cfg_;
   ImpedanceLaw impedance_;

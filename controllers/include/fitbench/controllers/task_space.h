@@ -69,7 +69,8 @@ struct TaskState {
   Vector6 xdot_K = Vector6::Zero();     // task velocity estimate
   Vector6 error_K = Vector6::Zero();    // pose at reset minus actual pose
   // The localized hole's goal pose (ControllerInput::X_BT_hole_est) minus the
-  // actual pose; error_K when no estimate is given.
+  // actual pose; error_K when no estimate is given or the law does not aim at
+  // the hole (TaskSpaceLaw::aimsAtHole).
   Vector6 target_error_K = Vector6::Zero();
   Matrix6 Lambda_K = Matrix6::Identity();  // task inertia estimate
 };
@@ -97,6 +98,9 @@ class TaskSpaceLaw {
   // (passivity_control.h). Zero by default.
   virtual const Vector6& sourceWrench() const { return zero_; }
   virtual const Vector6& disturbanceEstimate() const { return zero_; }
+  // Whether step() reads TaskState::target_error_K: the layer computes it (a
+  // rotation's log per cycle) only for laws that do; for the others it is error_K.
+  virtual bool aimsAtHole() const { return false; }
 
  private:
   Vector6 zero_ = Vector6::Zero();
@@ -123,6 +127,8 @@ class TaskSpaceLayer {
 
   // Takes the pose and posture at `first` as the references.
   void reset(const ControllerInput& first);
+  // Whether to compute TaskState::target_error_K from the hole estimate.
+  void setAimsAtHole(bool aims) { aims_at_hole_ = aims; }
   // Fills state(); false if the model failed.
   bool sense(const ControllerInput& in) noexcept;
   const TaskState& state() const { return state_; }
@@ -137,6 +143,7 @@ class TaskSpaceLayer {
  private:
   void computeTaskRotation();
   Vector6 toK(const Vector6& v_B) const;  // both 3-vectors rotated B -> K
+  Vector6 poseError(const Isometry3& X_BT_ref) const;  // X_BT_ref minus the current pose, in K
   Vector6 fromK(const Vector6& v_K) const;
 
   std::shared_ptr<const RobotModel> model_;
@@ -149,7 +156,7 @@ class TaskSpaceLayer {
   Vector7 qd_ = Vector7::Zero();
   Vector7 q_ref_ = Vector7::Zero();
   Isometry3 X_BT_ref_ = Isometry3::Identity();
-  bool has_target_ = false;
+  bool has_target_ = false, aims_at_hole_ = false;
   Isometry3 X_BT_target_ = Isometry3::Identity();
   Matrix3 R_BK_ = Matrix3::Identity();
   double t0_ = 0.0;
