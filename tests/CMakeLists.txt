@@ -62,6 +62,7 @@ add_test(NAME statistics_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE
                                       $<TARGET_FILE:stats_oracle>)
 add_test(NAME micro_compare_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/micro_compare_test.py)
 add_test(NAME compare_results_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_results_test.py)
+add_test(NAME side_by_side_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/side_by_side_test.py)
 add_test(NAME outcome_table_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/outcome_table_test.py)
 add_test(NAME docs_test COMMAND ${FITBENCH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/docs_test.py)
 # `fitbench controllers` as it was before the registries became one (issue #29):
