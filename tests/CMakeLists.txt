@@ -29,6 +29,8 @@ fitbench_test(scene_file_test scenes/scene_file_test.cpp)
 target_link_libraries(scene_file_test PRIVATE fitbench::bench yaml-cpp)
 fitbench_test(thread_test meshes/thread_test.cpp)
 target_link_libraries(thread_test PRIVATE fcl)
+# White-box: the thread distance's full-scan switch.
+target_include_directories(thread_test PRIVATE ${PROJECT_SOURCE_DIR}/meshes/src)
 fitbench_test(connector_test meshes/connector_test.cpp)
 target_link_libraries(connector_test PRIVATE fcl)
 fitbench_test(distance_bounds_test meshes/distance_bounds_test.cpp)

@@ -1,5 +1,6 @@
 #include "fitbench/meshes/thread.h"
 #include "fitbench/common/input_error.h"
+#include "thread_detail.h"
 
 #include <array>
 #include <cmath>
@@ -8,6 +9,10 @@
 #include <stdexcept>
 
 namespace fitbench::meshes {
+
+namespace detail {
+bool g_thread_full_scan = false;
+}
 
 namespace {
 
@@ -30,19 +35,43 @@ struct Profile1D {
   double distance(double zeta, double r, Vector2* g) const {
     const double zw = wrap(zeta, P);
     const double a = z0(), b = z1();
+    auto corners = [&](int k, Vector2 (&v)[6]) {
+      const double s = k * P;
+      v[0] = {s - P / 2, r_lo}, v[1] = {s - b, r_lo}, v[2] = {s - a, r_hi};
+      v[3] = {s + a, r_hi}, v[4] = {s + b, r_lo}, v[5] = {s + P / 2, r_lo};
+    };
+    auto squared = [&](const Vector2& v0, const Vector2& v1, Vector2& delta) {
+      const Vector2 ab = v1 - v0;
+      const Vector2 ap = Vector2(zw, r) - v0;
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0 ? std::clamp(ap.dot(ab) / len2, 0.0, 1.0) : 0.0;
+      delta = ap - t * ab;
+      return delta.squaredNorm();
+    };
+    // The nearest of 15 segments (three periods of five), first in order among
+    // equals. The segment of the central period over zw bounds the nearest from
+    // above; a neighbouring period lies at least its ζ-gap away, and when that
+    // gap, less a margin far above rounding, exceeds the bound, none of its
+    // segments can be the nearest and the period is skipped: the result is that
+    // of the full scan, to the bit.
+    Vector2 v[6], delta_c;
+    corners(0, v);
+    int c = 0;
+    while (c < 4 && zw > v[c + 1].x()) ++c;
+    const double upper = squared(v[c], v[c + 1], delta_c);
+    const double margin = 1e-9 * P;
+    auto far = [&](double gap) { return gap - margin > 0 && (gap - margin) * (gap - margin) > upper; };
+    const bool full = detail::g_thread_full_scan;
     double best2 = 1e300;
     Vector2 best_delta(0, 1);
     for (int k = -1; k <= 1; ++k) {
-      const double s = k * P;
-      const Vector2 v[6] = {{s - P / 2, r_lo}, {s - b, r_lo}, {s - a, r_hi}, {s + a, r_hi}, {s + b, r_lo}, {s + P / 2, r_lo}};
+      if (!full && k != 0 && far(k < 0 ? zw + P / 2 : P / 2 - zw)) continue;
+      corners(k, v);
       for (int i = 0; i < 5; ++i) {
-        const Vector2 ab = v[i + 1] - v[i];
-        const Vector2 ap = Vector2(zw, r) - v[i];
-        const double len2 = ab.squaredNorm();
-        const double t = len2 > 0 ? std::clamp(ap.dot(ab) / len2, 0.0, 1.0) : 0.0;
-        const Vector2 delta = ap - t * ab;
-        if (delta.squaredNorm() < best2) {
-          best2 = delta.squaredNorm();
+        Vector2 delta;
+        const double d2 = !full && k == 0 && i == c ? (delta = delta_c, upper) : squared(v[i], v[i + 1], delta);
+        if (d2 < best2) {
+          best2 = d2;
           best_delta = delta;
         }
       }

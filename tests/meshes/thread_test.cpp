@@ -11,6 +11,9 @@
 #include "fitbench/meshes/mesh_io.h"
 #include "fitbench/meshes/thread.h"
 #include "temp_support.h"
+#include "thread_detail.h"
+
+#include <vector>
 
 namespace fitbench::meshes {
 namespace {
@@ -91,6 +94,38 @@ TEST(Thread, SignedDistanceMatchesItsMesh) {
     EXPECT_GE(d, dm - tp.screw->tessellationError_m() - 1e-9) << p.transpose();
     EXPECT_LE(d, dm / std::cos(lambda) + tp.screw->tessellationError_m() + 1e-9) << p.transpose();
   }
+}
+
+// The profile distance skips segments that provably cannot be the nearest; over
+// points on, near and far from both parts' surfaces it returns the full scan's
+// distance and gradient to the bit.
+TEST_P(EveryThread, PrunedDistanceIsTheFullScansToTheBit) {
+  const ThreadedPair tp = makeThreadedPair(GetParam());
+  Rng rng(31);
+  int differ = 0, n = 0;
+  for (const Part* part : {tp.screw.get(), tp.nut.get()}) {
+    const auto box = part->bounds();
+    std::vector<Vector3> points;
+    for (const auto& s : part->surfaceSamples(0.3e-3, 0.05e-3)) {
+      points.push_back(s.p);
+      points.push_back(s.p + rng.uniform(-60e-6, 60e-6) * s.n);  // within the contact threshold
+    }
+    for (int i = 0; i < 4000; ++i)
+      points.emplace_back(rng.uniform(box.min().x(), box.max().x()), rng.uniform(box.min().y(), box.max().y()),
+                          rng.uniform(box.min().z() - 1e-3, box.max().z() + 1e-3));
+    for (const Vector3& p : points) {
+      Vector3 g_pruned, g_full;
+      detail::g_thread_full_scan = false;
+      const double d_pruned = part->signedDistance(p, &g_pruned);
+      detail::g_thread_full_scan = true;
+      const double d_full = part->signedDistance(p, &g_full);
+      detail::g_thread_full_scan = false;
+      differ += !(d_pruned == d_full && g_pruned == g_full);
+      ++n;
+    }
+  }
+  EXPECT_EQ(differ, 0) << "of " << n << " points";
+  EXPECT_GT(n, 10000);
 }
 
 TEST(Thread, ScrewMeshLoadsBackWatertight) {
