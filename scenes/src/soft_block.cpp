@@ -178,6 +178,17 @@ int SoftBlock::bodyFor(btMultiBody* mb, int vel) {
     for (const Side& s : rows_[r].side)
       for (const Entry& e : s.del)
         for (int j = 0; j < n; ++j) b.W[(s.vel + e.q) * n + j] += e.value * b.Q[r * n + j];
+  // The other multibodies' velocities the block moves: flushBody skips the rest,
+  // whose −W u is +0 and leaves them as they are (the same bits).
+  b.moved.clear();
+  for (int q = 0; q < velocities_; ++q) {
+    if (q >= b.vel && q < b.vel + n) continue;
+    for (int j = 0; j < n; ++j)
+      if (b.W[q * n + j] != 0) {
+        b.moved.push_back(q);
+        break;
+      }
+  }
   return n_bodies_++;
 }
 
@@ -268,11 +279,7 @@ void SoftBlock::flushBody(Body& b, btMultiBodyJacobianData& data) {
     rows_[r].impulse -= z;
   }
   btScalar* dv = &data.m_deltaVelocities[0];
-  for (int q = 0; q < velocities_; ++q) {  // the other multibodies: −W u (the own one has had it)
-    if (q == b.vel) {
-      q += n - 1;
-      continue;
-    }
+  for (const int q : b.moved) {  // the other multibodies: −W u (the own one has had it)
     const double* Wq = &b.W[q * n];
     double w = 0;
     for (int j = 0; j < n; ++j) w += Wq[j] * u[j];

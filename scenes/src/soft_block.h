@@ -107,6 +107,7 @@ class SoftBlock {
     btMultiBody* mb = nullptr;
     int vel = 0, n = 0;
     std::vector<double> Q, G, W;  // n_rows × n, n × n, velocities × n (row-major)
+    std::vector<int> moved;       // rows of W outside the multibody's own that are not all zero
     std::vector<double> pending;  // Σ u Δλ_c not yet flushed
     std::vector<double> total;    // Σ u Δλ_c over the step: the contacts' own velocity change, applied in finish()
     bool dirty = false;
