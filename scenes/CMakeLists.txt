@@ -13,6 +13,7 @@ add_library(fitbench_scenes
   src/ft_sensor.cpp
   src/simulation.cpp
   src/graded_contact.cpp
+  src/part_assets.cpp
   src/sample_tree.cpp
   src/ik.cpp
   src/peg_in_hole.cpp

@@ -399,7 +399,8 @@ const Isometry3& Arm::X_CmL(const std::string& link) const {
 
 btMultiBodyLinkCollider* Arm::collider(BodyRef b) const { return colliders_.at(b.mb).at(b.link + 1); }
 
-void Arm::attachGradedPart(std::shared_ptr<const meshes::Part> part, const Isometry3& X_SP, const ContactSettings& s) {
+void Arm::attachGradedPart(std::shared_ptr<const meshes::Part> part, const Isometry3& X_SP, const ContactSettings& s,
+                           std::shared_ptr<const SampleTree> samples) {
   // On the part's own body, the spindle's rotor, or the sensor link's body (at
   // spindle angle 0, A and S are fixed).
   Isometry3 X_CmP;
@@ -409,7 +410,8 @@ void Arm::attachGradedPart(std::shared_ptr<const meshes::Part> part, const Isome
     X_CmP = links_.at(kSpindleLink).X_CmL * config_.spindle.X_SA.inverse() * X_SP;
   else
     X_CmP = links_.at(config_.sensor_link).X_CmL * X_SP;
-  attached_ = std::make_unique<GradedPartShape>(std::move(part), X_CmP, s);
+  if (!samples) samples = std::make_shared<const SampleTree>(contactSampleTree(*part, s));
+  attached_ = std::make_unique<GradedPartShape>(std::move(part), X_CmP, s, std::move(samples));
   btMultiBodyLinkCollider* col = collider(part_body_);
   world_.world().removeCollisionObject(col);
   col->setCollisionShape(attached_.get());

@@ -34,9 +34,17 @@ std::vector<Vector3> convexSamples(const meshes::Part& part, const ContactSettin
 }
 }  // namespace
 
+SampleTree contactSampleTree(const meshes::Part& part, const ContactSettings& settings) {
+  return SampleTree(convexSamples(part, settings), kLeafSize);
+}
+
 GradedPartShape::GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP,
                                  const ContactSettings& settings)
-    : part_(std::move(part)), X_CP_(X_CP), settings_(settings), samples_(convexSamples(*part_, settings), kLeafSize) {
+    : GradedPartShape(part, X_CP, settings, std::make_shared<const SampleTree>(contactSampleTree(*part, settings))) {}
+
+GradedPartShape::GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP,
+                                 const ContactSettings& settings, std::shared_ptr<const SampleTree> samples)
+    : part_(std::move(part)), X_CP_(X_CP), settings_(settings), samples_(std::move(samples)) {
   m_shapeType = CUSTOM_CONCAVE_SHAPE_TYPE;
 }
 

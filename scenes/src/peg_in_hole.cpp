@@ -8,6 +8,7 @@
 
 #include "bullet_convert.h"
 #include "contact_points.h"
+#include "part_assets.h"
 #include "fitbench/scenes/ik.h"
 #include "fitbench/scenes/force_elements.h"
 #include "fitbench/common/input_error.h"
@@ -26,6 +27,19 @@ Isometry3 estimateHolePose(const Isometry3& X_WH, const LocalizationConfig& loc)
   return X;
 }
 
+namespace {
+// A pair's summary without its meshes (those are the shared parts).
+meshes::PartPair summaryOf(const meshes::PartPair& p) {
+  meshes::PartPair s;
+  s.spec = p.spec;
+  s.fit = p.fit;
+  s.peg_geometry = p.peg_geometry;
+  s.hole_geometry = p.hole_geometry;
+  s.radial_clearance_m = p.radial_clearance_m;
+  return s;
+}
+}  // namespace
+
 PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) {
   if (!std::isfinite(config.approach_m) || config.approach_m <= -config.parts.hole_depth_m)
     throw InputError("approach_m must be above the floor of the hole (> -hole_depth_m)");
@@ -39,19 +53,21 @@ PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) 
         !(config.drive.torque_limit_Nm > 0))
       throw InputError("drive: turns and torque_limit_Nm must be > 0, rate_rad_s non-zero");
   }
-  MatingParts built = pair_->build();
+  // Meshes, mass properties and samples: the same for every episode with these
+  // parts, so built once per process (part_assets.h).
+  assets_ = detail::partAssets(config, *pair_, !config.share_part_assets);
+  const MatingParts& built = assets_->built;
   max_insertion_force_N_ = pair_->maxInsertionForce_N();
   latch_ = pair_->makeLatch(config.contact.friction);
 
   // Part mass properties: volume and centroid from its mesh (error below 1e-6
   // relative), the inertia the pair gives for that mass.
-  const meshes::TriangleMesh peg_mesh = built.part->mesh();
-  peg_mass_ = config.peg_density_kg_m3 * peg_mesh.volume();
-  const Vector3 com_P = peg_mesh.centroid();
+  peg_mass_ = config.peg_density_kg_m3 * assets_->part_volume_m3;
+  const Vector3 com_P = assets_->part_centroid_P;
   const Matrix3 I_P = pair_->inertia(built, peg_mass_);
-  peg_ = std::move(built.part);
-  block_ = std::move(built.holder);
-  parts_ = std::move(built.geometry);
+  peg_ = built.part;
+  block_ = built.holder;
+  parts_ = summaryOf(built.geometry);
   const double L = parts_.peg_geometry.length_m;
 
   // Grasp: top of the peg at the TCP, peg axis along the tool's z.
@@ -61,7 +77,8 @@ PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) 
   controllers::RobotModelOptions mo;
   mo.sensor_link = config.sim.arm.sensor_link;
   mo.tool_link = config.sim.arm.tool_link;
-  const auto model = controllers::RobotModel::fromUrdfFile(config.sim.arm.urdf_path, mo);
+  const auto model_ptr = detail::cachedRobotModel(config.sim.arm.urdf_path, mo.sensor_link, mo.tool_link);
+  const controllers::RobotModel& model = *model_ptr;
   auto data = model.createData();
   model.compute(config.q_seed, Vector7::Zero(), *data, controllers::RobotModel::kPoses);
   const Isometry3 X_ST = data->X_BS.inverse() * data->X_BT;
@@ -100,23 +117,14 @@ PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) 
   // (A = T) or the sensor link.
   part_link_ = sim_->arm().partLink();
   X_LP_ = part_link_ == kPartLink ? Isometry3::Identity() : sc.arm.spindle.enabled ? X_TP : X_SP_;
-  sim_->arm().attachGradedPart(peg_, X_SP_, config.contact);
+  sim_->arm().attachGradedPart(peg_, X_SP_, config.contact, assets_->part_contact);
   if (latch_) sim_->arm().addElement(std::make_unique<LatchElement>(sim_->arm(), *latch_, config.X_WH, part_link_, X_LP_));
-  block_shape_ = std::make_unique<GradedPartShape>(block_, Isometry3::Identity(), config.contact);
+  block_shape_ = std::make_unique<GradedPartShape>(block_, Isometry3::Identity(), config.contact, assets_->holder_contact);
   block_object_ = std::make_unique<btCollisionObject>();
   block_object_->setCollisionShape(block_shape_.get());
   block_object_->setWorldTransform(toBt(config.X_WH));
   sim_->world().world().addCollisionObject(block_object_.get(), kGroupPart, kGroupPart);
 
-  // Probes for the geometric penetration: dense samples of the peg, and of the
-  // block near the hole.
-  peg_probe_ = SampleTree(positions(peg_->surfaceSamples(config.penetration_spacing_m)));
-  const double reach = parts_.hole_geometry.size_m / 2 + parts_.hole_geometry.chamfer_m + 1e-3;
-  std::vector<Vector3> near_hole;
-  for (const auto& s : block_->surfaceSamples(config.penetration_spacing_m))
-    if (std::abs(s.p.x()) < reach && std::abs(s.p.y()) < reach && s.p.z() > -parts_.hole_geometry.depth_m - 1e-3)
-      near_hole.push_back(s.p);
-  block_probe_ = SampleTree(std::move(near_hole));
   updateState(true);
 }
 
@@ -161,8 +169,8 @@ double PegInHoleScene::measurePenetration() const {
           if (mate_box.contains(p) && mate.mayBeInside(p, 0)) d_min = std::min(d_min, mate.signedDistance(p));
         });
   };
-  probe(peg_probe_, X_HP_now, *block_);
-  probe(block_probe_, X_HP_now.inverse(), *peg_);
+  probe(*assets_->part_probe, X_HP_now, *block_);
+  probe(*assets_->holder_probe, X_HP_now.inverse(), *peg_);
   return -d_min;
 }
 

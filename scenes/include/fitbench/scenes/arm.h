@@ -154,8 +154,10 @@ class Arm {
   const std::vector<const BodyForceElement*>& toolSideForces() const { return tool_forces_; }
 
   // Gives the part's body the collision shape of a graded part (its frame P at
-  // X_SP in the sensor link frame S) so it collides with other graded parts.
-  void attachGradedPart(std::shared_ptr<const meshes::Part> part, const Isometry3& X_SP, const ContactSettings& s);
+  // X_SP in the sensor link frame S) so it collides with other graded parts;
+  // `samples`, if given, are its contact samples at s (contactSampleTree).
+  void attachGradedPart(std::shared_ptr<const meshes::Part> part, const Isometry3& X_SP, const ContactSettings& s,
+                        std::shared_ptr<const SampleTree> samples = nullptr);
   const GradedPartShape* attachedPart() const { return attached_.get(); }
 
   // The bodies on the sensor's tool side: the sensed body, the spindle rotor, the part.

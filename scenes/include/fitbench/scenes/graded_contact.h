@@ -49,12 +49,20 @@ struct ContactSettings {
   double restitution = 0.0;
 };
 
+// The contact samples of a part at the settings' spacings (the convex ones: a
+// concave sample is never the deepest point against its mate), in a tree.
+SampleTree contactSampleTree(const meshes::Part& part, const ContactSettings& settings);
+
 // A graded part as a Bullet collision shape. X_CP is the pose of the part frame P
 // in the collision object's frame C (for a multibody link, its centre-of-mass frame).
 class GradedPartShape : public btCollisionShape {
  public:
   GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP,
                   const ContactSettings& settings);
+  // With the part's contact samples already built (contactSampleTree of the same
+  // part and settings): scenes share them between episodes.
+  GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP, const ContactSettings& settings,
+                  std::shared_ptr<const SampleTree> samples);
   ~GradedPartShape() override;
 
   const meshes::Part& part() const { return *part_; }
@@ -62,7 +70,7 @@ class GradedPartShape : public btCollisionShape {
   const ContactSettings& settings() const { return settings_; }
 
   // The contact samples in the part frame, in a tree for queries.
-  const SampleTree& samples() const { return samples_; }
+  const SampleTree& samples() const { return *samples_; }
 
   void getAabb(const btTransform& t, btVector3& aabbMin, btVector3& aabbMax) const override;
   void setLocalScaling(const btVector3& s) override { scaling_ = s; }
@@ -76,7 +84,7 @@ class GradedPartShape : public btCollisionShape {
   std::shared_ptr<const meshes::Part> part_;
   Isometry3 X_CP_;
   ContactSettings settings_;
-  SampleTree samples_;
+  std::shared_ptr<const SampleTree> samples_;
   btVector3 scaling_{1, 1, 1};
   btScalar margin_ = 0;
 };

@@ -23,6 +23,10 @@
 
 namespace fitbench::scenes {
 
+namespace detail {
+struct PartAssets;
+}
+
 // The screw-driving task (issue #7): the spindle turns the screw at `rate_rad_s`
 // (positive: clockwise seen from behind the tool, driving a right-hand thread
 // in) with its clutch at `torque_limit_Nm`; success is `turns` driven once the
@@ -103,6 +107,9 @@ struct PegInHoleConfig {
   Eigen::Matrix<int, 7, 1> q0_ulp = Eigen::Matrix<int, 7, 1>::Zero();
   int penetration_every = 10;       // cycles between geometric penetration measurements
   double penetration_spacing_m = 0.5e-3;
+  // Share the parts' meshes, samples and probes with earlier episodes of this
+  // process that had the same parts (the same bits; false builds them anew).
+  bool share_part_assets = true;
 };
 
 // How the seating phase ended (PegInHoleScene::seat).
@@ -208,7 +215,7 @@ class PegInHoleScene {
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<GradedPartShape> block_shape_;
   std::unique_ptr<btCollisionObject> block_object_;
-  SampleTree peg_probe_, block_probe_;  // dense samples for measurePenetration()
+  std::shared_ptr<const detail::PartAssets> assets_;  // the parts, their samples and probes (shared)
   InsertionState state_;
   double max_penetration_ = 0;
   double max_insertion_force_N_ = 0;
