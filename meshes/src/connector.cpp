@@ -9,8 +9,11 @@ namespace {
 
 struct Box {
   Vector3 lo = Vector3::Zero(), hi = Vector3::Zero();
+  Vector3 c = Vector3::Zero(), h = Vector3::Zero();  // centre and half-extents: once, not per query
+  Box() = default;
+  Box(const Vector3& lo_in, const Vector3& hi_in)
+      : lo(lo_in), hi(hi_in), c(0.5 * (lo_in + hi_in)), h(0.5 * (hi_in - lo_in)) {}
   double distance(const Vector3& p, Vector3* g) const {
-    const Vector3 c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
     const Vector3 rel = p - c;
     const Vector3 q = rel.cwiseAbs() - h;
     const Vector3 qp = q.cwiseMax(0.0);
@@ -37,12 +40,12 @@ struct Solid {
   Box pocket;
   double distance(const Vector3& p, Vector3* g) const {
     Vector3 go, gp;
-    const double d_o = outer.distance(p, &go);
+    const double d_o = outer.distance(p, g ? &go : nullptr);
     if (!has_pocket) {
       if (g) *g = go;
       return d_o;
     }
-    const double d_p = -pocket.distance(p, &gp);
+    const double d_p = -pocket.distance(p, g ? &gp : nullptr);
     if (d_o >= d_p) {
       if (g) *g = go;
       return d_o;
@@ -129,7 +132,7 @@ class BoxPart final : public Part {
     double best = 1e300;
     for (const auto& s : solids_) {
       Vector3 gi;
-      const double d = s.distance(p, &gi);
+      const double d = s.distance(p, g ? &gi : nullptr);
       if (d < best) {
         best = d;
         if (g) *g = gi;
