@@ -410,7 +410,6 @@ void Arm::attachGradedPart(std::shared_ptr<const meshes::Part> part, const Isome
     X_CmP = links_.at(kSpindleLink).X_CmL * config_.spindle.X_SA.inverse() * X_SP;
   else
     X_CmP = links_.at(config_.sensor_link).X_CmL * X_SP;
-  if (!samples) samples = std::make_shared<const SampleTree>(contactSampleTree(*part, s));
   attached_ = std::make_unique<GradedPartShape>(std::move(part), X_CmP, s, std::move(samples));
   btMultiBodyLinkCollider* col = collider(part_body_);
   world_.world().removeCollisionObject(col);

@@ -40,11 +40,12 @@ SampleTree contactSampleTree(const meshes::Part& part, const ContactSettings& se
 
 GradedPartShape::GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP,
                                  const ContactSettings& settings)
-    : GradedPartShape(part, X_CP, settings, std::make_shared<const SampleTree>(contactSampleTree(*part, settings))) {}
+    : GradedPartShape(std::move(part), X_CP, settings, nullptr) {}
 
 GradedPartShape::GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP,
                                  const ContactSettings& settings, std::shared_ptr<const SampleTree> samples)
-    : part_(std::move(part)), X_CP_(X_CP), settings_(settings), samples_(std::move(samples)) {
+    : part_(std::move(part)), X_CP_(X_CP), settings_(settings),
+      samples_(samples ? std::move(samples) : std::make_shared<const SampleTree>(contactSampleTree(*part_, settings))) {
   m_shapeType = CUSTOM_CONCAVE_SHAPE_TYPE;
 }
 

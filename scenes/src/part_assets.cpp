@@ -1,26 +1,19 @@
 #include "part_assets.h"
 
+#include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <list>
 #include <mutex>
 #include <sstream>
-#include <stdexcept>
 
+#include "fitbench/common/json.h"
 #include "fitbench/scenes/graded_contact.h"
 
 namespace fitbench::scenes::detail {
 
 namespace {
-
-// Exact text of a double (hexadecimal: no two values share it).
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", v);
-  return buf;
-}
 
 // A field added to PartPairSpec must enter the key: this fails to compile until
 // it does (the size of the spec on this toolchain, std::string included).
@@ -28,15 +21,39 @@ static_assert(sizeof(meshes::PartPairSpec) == 136, "a new PartPairSpec field: ad
 
 constexpr std::size_t kKept = 8;   // distinct part sets kept: a sweep cycles through a few between its rows
 
-struct Cache {
-  std::mutex mutex;
-  std::list<std::pair<std::string, std::shared_ptr<const PartAssets>>> entries;  // most recent first
-  PartAssetsStats stats;
+// The last kKept values by key, most recent first; thread-safe.
+template <class T>
+class RecentlyUsed {
+ public:
+  std::shared_ptr<const T> find(const std::string& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end(); ++it)
+      if (it->first == key) {
+        entries_.splice(entries_.begin(), entries_, it);
+        return it->second;
+      }
+    return nullptr;
+  }
+  // Keeps `value` unless another worker put one in first; returns the kept one.
+  std::shared_ptr<const T> insert(const std::string& key, std::shared_ptr<const T> value) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& e : entries_)
+      if (e.first == key) return e.second;
+    entries_.emplace_front(key, std::move(value));
+    if (entries_.size() > kKept) entries_.pop_back();
+    return entries_.front().second;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::list<std::pair<std::string, std::shared_ptr<const T>>> entries_;
 };
-Cache& cache() {
-  static Cache c;
+
+RecentlyUsed<PartAssets>& partCache() {
+  static RecentlyUsed<PartAssets> c;
   return c;
 }
+std::atomic<long> g_hits{0}, g_builds{0};
 
 std::shared_ptr<const PartAssets> build(const PegInHoleConfig& config, const MatingPair& pair) {
   auto a = std::make_shared<PartAssets>();
@@ -63,47 +80,30 @@ std::shared_ptr<const PartAssets> build(const PegInHoleConfig& config, const Mat
 std::string partAssetsKey(const PegInHoleConfig& c) {
   const meshes::PartPairSpec& p = c.parts;
   std::ostringstream k;
-  k << "shape " << static_cast<int>(p.shape) << " fit " << p.fit << " nominal " << exact(p.nominal_mm)
-    << " realization " << static_cast<int>(p.realization) << " seed " << p.seed << " offsets "
-    << exact(p.peg_offset_um) << ' ' << exact(p.hole_offset_um) << " length " << exact(p.peg_length_m) << " depth "
-    << exact(p.hole_depth_m) << " chamfers " << exact(p.peg_chamfer_m) << ' ' << exact(p.hole_chamfer_m) << " block "
-    << exact(p.block_width_m) << ' ' << exact(p.block_height_m) << " tessellation " << exact(p.tessellation_tolerance_m)
-    << " connector " << c.connector << " thread " << c.thread << " latch " << c.latch << " contact samples "
-    << exact(c.contact.sample_spacing_around_m) << ' ' << exact(c.contact.sample_spacing_along_m) << " probe "
-    << exact(c.penetration_spacing_m);
+  k << "shape " << static_cast<int>(p.shape) << " fit " << p.fit << " realization " << static_cast<int>(p.realization)
+    << " seed " << p.seed << " connector " << c.connector << " thread " << c.thread << " latch " << c.latch;
+  for (const double v : {p.nominal_mm, p.peg_offset_um, p.hole_offset_um, p.peg_length_m, p.hole_depth_m,
+                         p.peg_chamfer_m, p.hole_chamfer_m, p.block_width_m, p.block_height_m,
+                         p.tessellation_tolerance_m, c.contact.sample_spacing_around_m,
+                         c.contact.sample_spacing_along_m, c.penetration_spacing_m})
+    k << ' ' << jsonNumber(v);  // round-trip text: no two values share it
   return k.str();
 }
 
 std::shared_ptr<const PartAssets> partAssets(const PegInHoleConfig& config, const MatingPair& pair, bool fresh) {
   if (fresh) return build(config, pair);
   const std::string key = partAssetsKey(config);
-  Cache& c = cache();
-  {
-    std::lock_guard<std::mutex> lock(c.mutex);
-    for (auto it = c.entries.begin(); it != c.entries.end(); ++it)
-      if (it->first == key) {
-        c.entries.splice(c.entries.begin(), c.entries, it);
-        ++c.stats.hits;
-        return it->second;
-      }
+  if (auto found = partCache().find(key)) {
+    ++g_hits;
+    return found;
   }
   // Built outside the lock: another worker's parts need not wait. Two workers
   // building the same key make the same bits; the first one in is kept.
-  std::shared_ptr<const PartAssets> built = build(config, pair);
-  std::lock_guard<std::mutex> lock(c.mutex);
-  ++c.stats.builds;
-  for (const auto& e : c.entries)
-    if (e.first == key) return e.second;
-  c.entries.emplace_front(key, built);
-  if (c.entries.size() > kKept) c.entries.pop_back();
-  return built;
+  ++g_builds;
+  return partCache().insert(key, build(config, pair));
 }
 
-PartAssetsStats partAssetsStats() {
-  Cache& c = cache();
-  std::lock_guard<std::mutex> lock(c.mutex);
-  return c.stats;
-}
+PartAssetsStats partAssetsStats() { return {g_hits.load(), g_builds.load()}; }
 
 std::shared_ptr<const controllers::RobotModel> cachedRobotModel(const std::string& urdf_path,
                                                                 const std::string& sensor_link,
@@ -111,26 +111,17 @@ std::shared_ptr<const controllers::RobotModel> cachedRobotModel(const std::strin
   controllers::RobotModelOptions options;
   options.sensor_link = sensor_link;
   options.tool_link = tool_link;
+  auto parse = [&] {
+    return std::make_shared<const controllers::RobotModel>(controllers::RobotModel::fromUrdfFile(urdf_path, options));
+  };
   // Keyed by the file's text, so an edited file is parsed again.
   std::ifstream in(urdf_path, std::ios::binary);
-  if (!in) return std::make_shared<const controllers::RobotModel>(controllers::RobotModel::fromUrdfFile(urdf_path, options));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in) return parse();  // its error names the file
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string key = urdf_path + '\n' + sensor_link + '\n' + tool_link + '\n' + text;
-  static std::mutex mutex;
-  static std::list<std::pair<std::string, std::shared_ptr<const controllers::RobotModel>>> kept;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (auto it = kept.begin(); it != kept.end(); ++it)
-      if (it->first == key) {
-        kept.splice(kept.begin(), kept, it);
-        return it->second;
-      }
-  }
-  auto model = std::make_shared<const controllers::RobotModel>(controllers::RobotModel::fromUrdfFile(urdf_path, options));
-  std::lock_guard<std::mutex> lock(mutex);
-  kept.emplace_front(key, model);
-  if (kept.size() > kKept) kept.pop_back();
-  return model;
+  static RecentlyUsed<controllers::RobotModel> models;
+  if (auto found = models.find(key)) return found;
+  return models.insert(key, parse());
 }
 
 }  // namespace fitbench::scenes::detail

@@ -74,10 +74,8 @@ PegInHoleScene::PegInHoleScene(const PegInHoleConfig& config) : config_(config) 
   Isometry3 X_TP = Isometry3::Identity();
   X_TP.linear() = Eigen::AngleAxisd(M_PI, Vector3::UnitX()).toRotationMatrix();
   X_TP.translation() = Vector3(0, 0, L);
-  controllers::RobotModelOptions mo;
-  mo.sensor_link = config.sim.arm.sensor_link;
-  mo.tool_link = config.sim.arm.tool_link;
-  const auto model_ptr = detail::cachedRobotModel(config.sim.arm.urdf_path, mo.sensor_link, mo.tool_link);
+  const auto model_ptr =
+      detail::cachedRobotModel(config.sim.arm.urdf_path, config.sim.arm.sensor_link, config.sim.arm.tool_link);
   const controllers::RobotModel& model = *model_ptr;
   auto data = model.createData();
   model.compute(config.q_seed, Vector7::Zero(), *data, controllers::RobotModel::kPoses);

@@ -60,7 +60,7 @@ class GradedPartShape : public btCollisionShape {
   GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP,
                   const ContactSettings& settings);
   // With the part's contact samples already built (contactSampleTree of the same
-  // part and settings): scenes share them between episodes.
+  // part and settings; null: built here): scenes share them between episodes.
   GradedPartShape(std::shared_ptr<const meshes::Part> part, const Isometry3& X_CP, const ContactSettings& settings,
                   std::shared_ptr<const SampleTree> samples);
   ~GradedPartShape() override;
