@@ -41,6 +41,7 @@ add_executable(fitbench_micro micro/main.cpp micro/model_bench.cpp micro/control
                micro/episode_bench.cpp)
 target_link_libraries(fitbench_micro PRIVATE fitbench::bench fitbench::scenes fitbench::controllers benchmark::benchmark
                       fitbench_warnings)
+target_include_directories(fitbench_micro PRIVATE ${PROJECT_SOURCE_DIR}/controllers/src)  # Model/kernel
 set_target_properties(fitbench_micro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Side-by-side comparison with stock Bullet contact (not a test; prints a table).

@@ -3,6 +3,7 @@
 add_library(fitbench_controllers
   src/robot_model.cpp
   src/recursive_dynamics.cpp
+  src/recursive_lanes.cpp
   src/params.cpp
   src/registry.cpp
   src/joint_controllers.cpp

@@ -4,8 +4,12 @@
 
 #include <Eigen/Cholesky>
 
+#include <fstream>
+#include <sstream>
+
 #include "fitbench/controllers/controller.h"
 #include "fitbench/scenes/simulation.h"
+#include "recursive_dynamics.h"  // white-box: the two kernels
 #include "trajectory.h"
 
 namespace {
@@ -51,6 +55,40 @@ BENCHMARK_TEMPLATE(ModelQuantity, kCor)->Name("Model/c")->Arg(0)->Arg(1);
 BENCHMARK_TEMPLATE(ModelQuantity, kPose)->Name("Model/poses")->Arg(0)->Arg(1);
 BENCHMARK_TEMPLATE(ModelQuantity, kLam)->Name("Model/M+J+Lambda")->Arg(0)->Arg(1);
 BENCHMARK_TEMPLATE(ModelQuantity, kAll)->Name("Model/all")->Arg(0)->Arg(1);
+
+#if FITBENCH_RECURSIVE_LANES
+// The recursive backend's two kernels side by side, every output (arg 0: one
+// lane per joint, this build's; arg 1: the scalar kernel, the baseline ISA's).
+void Kernel(benchmark::State& state) {
+  std::ifstream in(micro::pandaUrdf());
+  std::stringstream xml;
+  xml << in.rdbuf();
+  const controllers::RobotModelOptions o;
+  const auto chain =
+      controllers::detail::RecursiveChain::fromUrdf(xml.str(), o.base_link, o.tool_link, o.sensor_link, o.gravity_B);
+  Matrix7 M;
+  Vector7 c, g;
+  Jacobian J;
+  Vector6 Jdq;
+  Isometry3 X_BT, X_BS;
+  const controllers::detail::RecursiveOutput out{&M, &c, &g, &J, &Jdq, &X_BT, &X_BS};
+  const auto& traj = micro::trajectory();
+  std::size_t k = 0;
+  const bool lanes = state.range(0) == 0;
+  for (auto _ : state) {
+    const auto& s = traj[k++ & 1023];
+    if (lanes)
+      controllers::detail::computeRecursiveLanes(chain, s.q, s.qd, out);
+    else
+      controllers::detail::computeRecursiveScalar(chain, s.q, s.qd, out);
+    benchmark::DoNotOptimize(M.data());
+    benchmark::DoNotOptimize(c.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(lanes ? "lanes" : "scalar");
+}
+BENCHMARK(Kernel)->Name("Model/kernel")->Arg(0)->Arg(1);
+#endif
 
 // Λ from given M and J: two Cholesky factorisations and solves.
 void TaskSpaceInertia(benchmark::State& state) {

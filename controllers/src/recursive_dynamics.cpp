@@ -2,6 +2,8 @@
 
 #include "sincos.h"
 
+#include <kdl_parser/kdl_parser.hpp>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -121,7 +123,29 @@ RecursiveChain RecursiveChain::fromKdl(const KDL::Chain& chain, int sensor_segme
   rc.p_7T = X_QT.translation();
   rc.R_7S = X_QS.linear();
   rc.p_7S = X_QS.translation();
+  for (int i = 0; i < kNumJoints; ++i) {
+    const Joint& jt = rc.joints[i];
+    rc.lanes.mass[i] = jt.mass;
+    for (int k = 0; k < 3; ++k) rc.lanes.com[k][i] = jt.com(k);
+    const double I6[6] = {jt.I_com(0, 0), jt.I_com(1, 1), jt.I_com(2, 2),
+                          jt.I_com(0, 1), jt.I_com(0, 2), jt.I_com(1, 2)};
+    for (int k = 0; k < 6; ++k) rc.lanes.I_com[k][i] = I6[k];
+  }
   return rc;
+}
+
+RecursiveChain RecursiveChain::fromUrdf(const std::string& xml, const std::string& base_link,
+                                        const std::string& tool_link, const std::string& sensor_link,
+                                        const Vector3& gravity_B) {
+  KDL::Tree tree;
+  KDL::Chain chain;
+  if (!kdl_parser::treeFromString(xml, tree)) throw std::runtime_error("recursive dynamics: not a valid URDF");
+  if (!tree.getChain(base_link, tool_link, chain))
+    throw std::runtime_error("recursive dynamics: no chain " + base_link + " -> " + tool_link);
+  int sensor = -1;
+  for (std::size_t i = 0; i < chain.segments.size(); ++i)
+    if (chain.segments[i].getName() == sensor_link) sensor = static_cast<int>(i);
+  return fromKdl(chain, sensor, gravity_B);
 }
 
 namespace {
@@ -178,7 +202,7 @@ struct Body {
 
 }  // namespace
 
-void computeRecursive(const RecursiveChain& ch, const Vector7& q, const Vector7& qd, const RecursiveOutput& out) {
+void computeRecursiveScalar(const RecursiveChain& ch, const Vector7& q, const Vector7& qd, const RecursiveOutput& out) {
   // Forward kinematics: joint axes z_i, origins o_i, motion axes' linear parts
   // sv_i = o_i × z_i, and the bodies' inertias in B.
   V3 z[kNumJoints], o[kNumJoints], sv[kNumJoints];

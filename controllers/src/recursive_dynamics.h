@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include <kdl/chain.hpp>
 
@@ -39,9 +40,20 @@ struct RecursiveChain {
   Matrix3 R_7T, R_7S;  // tool centre point and sensor in Q_6
   Vector3 p_7T, p_7S;
   Vector3 gravity_B;
+  // The bodies' constants one lane per joint, lane 7 an empty body: for the lane kernel.
+  struct Lanes {
+    std::array<double, 8> mass{};
+    std::array<std::array<double, 8>, 3> com{};
+    std::array<std::array<double, 8>, 6> I_com{};  // xx, yy, zz, xy, xz, yz
+  } lanes;
 
   // Throws std::runtime_error if the chain has a joint other than revolute.
   static RecursiveChain fromKdl(const KDL::Chain& chain, int sensor_segment, const Vector3& gravity_B);
+  // The chain base -> tool of a URDF's text, with the sensor at sensor_link
+  // (tests and benchmarks of the kernels; RobotModel builds its own). Throws
+  // std::runtime_error on a bad URDF or missing links.
+  static RecursiveChain fromUrdf(const std::string& xml, const std::string& base_link, const std::string& tool_link,
+                                 const std::string& sensor_link, const Vector3& gravity_B);
 };
 
 struct RecursiveOutput {
@@ -54,7 +66,27 @@ struct RecursiveOutput {
   Isometry3* X_BS = nullptr;
 };
 
-// Fills the non-null outputs.
-void computeRecursive(const RecursiveChain& chain, const Vector7& q, const Vector7& qd, const RecursiveOutput& out);
+// Fill the non-null outputs. The scalar kernel runs the chains joint after
+// joint; the lane kernel (x86-64-v3 only) runs one lane per joint
+// (recursive_lanes.cpp). Both compute the same quantities and differ by rounding.
+void computeRecursiveScalar(const RecursiveChain& chain, const Vector7& q, const Vector7& qd,
+                            const RecursiveOutput& out);
+#if defined(__AVX2__) && defined(__FMA__)
+#define FITBENCH_RECURSIVE_LANES 1
+void computeRecursiveLanes(const RecursiveChain& chain, const Vector7& q, const Vector7& qd,
+                           const RecursiveOutput& out);
+#else
+#define FITBENCH_RECURSIVE_LANES 0
+#endif
+
+// The kernel of this build: the lane kernel where the ISA has it.
+inline void computeRecursive(const RecursiveChain& chain, const Vector7& q, const Vector7& qd,
+                             const RecursiveOutput& out) {
+#if FITBENCH_RECURSIVE_LANES
+  computeRecursiveLanes(chain, q, qd, out);
+#else
+  computeRecursiveScalar(chain, q, qd, out);
+#endif
+}
 
 }  // namespace fitbench::controllers::detail

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "fitbench/controllers/robot_model.h"
+#include "recursive_dynamics.h"
 #include "sincos.h"
 #include "test_support.h"
 
@@ -221,6 +222,106 @@ TEST(RecursiveBackend, SinCosAgreesWithTheCLibraryToAFewUlp) {
   EXPECT_EQ(s, std::sin(3e7));
   EXPECT_EQ(c, std::cos(3e7));
 }
+
+#if FITBENCH_RECURSIVE_LANES
+// The lane kernel against the scalar kernel: the same quantities to rounding,
+// on the Panda's chain and on one whose fixed rotations are generic.
+detail::RecursiveChain chainOf(const std::string& xml) {
+  const RobotModelOptions opt;
+  return detail::RecursiveChain::fromUrdf(xml, opt.base_link, opt.tool_link, opt.sensor_link, opt.gravity_B);
+}
+
+struct AllOutputs {
+  Matrix7 M;
+  Vector7 c, g;
+  Jacobian J;
+  Vector6 Jdot_qdot;
+  Isometry3 X_BT, X_BS;
+  detail::RecursiveOutput out() { return {&M, &c, &g, &J, &Jdot_qdot, &X_BT, &X_BS}; }
+};
+
+class LaneKernelOn : public ::testing::TestWithParam<bool> {};
+
+TEST_P(LaneKernelOn, EqualsTheScalarKernelToRounding) {
+  std::string xml;
+  if (GetParam()) {
+    xml = pandaWithGenericRotations();
+  } else {
+    std::ifstream in(testing::pandaUrdf());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    xml = ss.str();
+  }
+  const detail::RecursiveChain ch = chainOf(xml);
+  const RobotModel model = RobotModel::fromUrdfFile(testing::pandaUrdf());
+  Rng rng(17);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Vector7 q = testing::randomConfiguration(rng, model.limits());
+    Vector7 qd;
+    for (int i = 0; i < kNumJoints; ++i) qd(i) = rng.uniform(-2.5, 2.5);
+    AllOutputs a, b;
+    detail::computeRecursiveLanes(ch, q, qd, a.out());
+    detail::computeRecursiveScalar(ch, q, qd, b.out());
+    EXPECT_LT((a.M - b.M).cwiseAbs().maxCoeff(), 1e-14 * b.M.cwiseAbs().maxCoeff()) << trial;
+    EXPECT_LT((a.c - b.c).cwiseAbs().maxCoeff(), 1e-13 * (1 + b.c.cwiseAbs().maxCoeff())) << trial;
+    EXPECT_LT((a.g - b.g).cwiseAbs().maxCoeff(), 1e-14 * b.g.cwiseAbs().maxCoeff()) << trial;
+    EXPECT_LT((a.J - b.J).cwiseAbs().maxCoeff(), 1e-15) << trial;
+    EXPECT_LT((a.Jdot_qdot - b.Jdot_qdot).cwiseAbs().maxCoeff(), 1e-13 * (1 + b.Jdot_qdot.norm())) << trial;
+    EXPECT_LT((a.X_BT.matrix() - b.X_BT.matrix()).cwiseAbs().maxCoeff(), 1e-15) << trial;
+    EXPECT_LT((a.X_BS.matrix() - b.X_BS.matrix()).cwiseAbs().maxCoeff(), 1e-15) << trial;
+    EXPECT_EQ(a.X_BT.matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+    EXPECT_EQ(a.M, a.M.transpose());
+    // Each output alone is the same bits as with all of them.
+    AllOutputs one;
+    const detail::RecursiveOutput all = one.out();
+    for (int k = 0; k < 6; ++k) {
+      detail::RecursiveOutput o;
+      if (k == 0) o.M = all.M;
+      if (k == 1) o.c = all.c;
+      if (k == 2) o.g = all.g;
+      if (k == 3) o.J = all.J;
+      if (k == 4) o.Jdot_qdot = all.Jdot_qdot;
+      if (k == 5) o.X_BT = all.X_BT, o.X_BS = all.X_BS;
+      detail::computeRecursiveLanes(ch, q, qd, o);
+    }
+    EXPECT_EQ(one.M, a.M);
+    EXPECT_EQ(one.c, a.c);
+    EXPECT_EQ(one.g, a.g);
+    EXPECT_EQ(one.J, a.J);
+    EXPECT_EQ(one.Jdot_qdot, a.Jdot_qdot);
+    EXPECT_EQ(one.X_BT.matrix(), a.X_BT.matrix());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Chains, LaneKernelOn, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "GenericRotations" : "Panda"; });
+
+// Four angles at once: the scalar function's bits, lane by lane, and the
+// out-of-range lanes reported.
+TEST(RecursiveBackend, FourWideSinCosIsTheScalarOneInEveryLane) {
+  Rng rng(6);
+  alignas(32) double q[4], s[4], c[4];
+  int differ = 0;
+  for (int i = 0; i < 50000; ++i) {
+    for (double& x : q) x = i < 25000 ? rng.uniform(-12.0, 12.0) : rng.uniform(-1e5, 1e5);
+    __m256d vs, vc;
+    ASSERT_TRUE(detail::sinCos4(_mm256_load_pd(q), vs, vc));
+    _mm256_store_pd(s, vs);
+    _mm256_store_pd(c, vc);
+    for (int k = 0; k < 4; ++k) {
+      double ss, cc;
+      detail::sinCos(q[k], ss, cc);
+      differ += (s[k] != ss) + (c[k] != cc);
+      EXPECT_LT(std::abs(s[k] - std::sin(q[k])), 4.5e-16);
+      EXPECT_LT(std::abs(c[k] - std::cos(q[k])), 4.5e-16);
+    }
+  }
+  EXPECT_EQ(differ, 0);
+  __m256d vs, vc;
+  EXPECT_FALSE(detail::sinCos4(_mm256_setr_pd(0.1, 3e7, 0.2, 0.3), vs, vc));
+  EXPECT_FALSE(detail::sinCos4(_mm256_setr_pd(0.1, 0.2, std::nan(""), 0.3), vs, vc));
+}
+#endif
 
 // Selecting a subset computes exactly that subset and leaves the rest alone.
 TEST(RecursiveBackend, ComputesOnlyWhatIsAsked) {
