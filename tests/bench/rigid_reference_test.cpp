@@ -102,9 +102,9 @@ TEST(RigidReference, EveryMetricIsBitIdenticalToTheRigidRobotBeforeCompliance) {
   if (write) {
     const std::string path = std::string(FITBENCH_DATA_DIR) + "/tests/data/rigid_reference_" FITBENCH_ISA_LEVEL ".txt";
     std::ofstream(path) << "# Episodes of the rigid robot (compliance: rigid), " FITBENCH_ISA_LEVEL
-                           " build, since the start protocol of issue #26\n"
-                           "# (seated at rest, blended hand-over): episode, metric, value (%.17g). "
-                           "tests/bench/rigid_reference_test.cpp\n"
+                           " build, last moved by the start protocol of issue #26 (seated at rest,\n"
+                           "# blended hand-over) and, at x86-64-v3, the robot model's lane kernel (issue #27).\n"
+                           "# episode, metric, value (%.17g). tests/bench/rigid_reference_test.cpp\n"
                         << out.str();
     GTEST_SKIP() << "wrote " << path;
   }
