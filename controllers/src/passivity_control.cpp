@@ -29,9 +29,22 @@ const Vector6& PassivityControlLaw::step(const TaskState& s) noexcept {
   for (int i = 0; i < 6; ++i) {
     const double v = s.xdot_K(i);
     const double W = E_(i) - (F_inner(i) - F_src(i)) * v * T;
-    alpha_(i) = (W < 0 && v != 0.0) ? std::min(-W / (T * v * v), alpha_max_(i)) : 0.0;
-    F_(i) = F_inner(i) - alpha_(i) * v;
-    E_(i) = W + alpha_(i) * v * v * T;
+    // The damper's force α v = −W / (T v), formed without v²: a velocity decaying
+    // towards zero (|v| < 1e-154) underflows v² and made α, F and E infinite
+    // (measured: v = −2.8e-161, W = −2.5e-166, where α v is 9e-3).
+    double f_d = 0.0;
+    alpha_(i) = 0.0;
+    if (W < 0 && v != 0.0) {
+      f_d = -W / (T * v);
+      if (std::fabs(f_d) <= alpha_max_(i) * std::fabs(v)) {
+        alpha_(i) = f_d / v;  // the damping itself may overflow; only its force acts
+      } else {
+        alpha_(i) = alpha_max_(i);
+        f_d = alpha_max_(i) * v;
+      }
+    }
+    F_(i) = F_inner(i) - f_d;
+    E_(i) = W + f_d * v * T;
   }
   return F_;
 }

@@ -292,6 +292,33 @@ TEST(Tdpc, DamperKeepsTheObservedEnergyNonNegative) {
   }
 }
 
+// A velocity decaying towards zero: ẋ² underflows below |ẋ| ≈ 1e-154, but the
+// damper's force α ẋ = −W / (T ẋ) is finite and dissipates exactly −W (the case
+// measured in a baseline-ISA episode: ẋ = −2.8e-161, W = −2.5e-166).
+TEST(Tdpc, AVanishingVelocityGivesAFiniteDamperForce) {
+  struct Constant : TaskSpaceLaw {
+    Vector6 F = Vector6::Zero();
+    void reset(const TaskState&) override {}
+    const Vector6& step(const TaskState&) noexcept override { return F; }
+  };
+  for (const double v : {-2.8248150566319949e-161, 3e-200, 1e-3}) {
+    // The inner law pushes along the motion (F v > 0): W = −F v T < 0, energy
+    // generated, and the unclipped damper's force −W / (T v) = F cancels it.
+    auto inner = std::make_unique<Constant>();
+    inner->F(5) = v < 0 ? -0.01 : 0.01;
+    PassivityControlLaw law(std::move(inner), Vector6::Constant(std::numeric_limits<double>::infinity()));
+    TaskState s;
+    s.period_s = 1e-3;
+    s.xdot_K(5) = v;
+    law.reset(s);
+    const Vector6 F = law.step(s);
+    ASSERT_TRUE(F.allFinite()) << "v = " << v;
+    ASSERT_TRUE(law.observedEnergy().allFinite()) << "v = " << v;
+    EXPECT_NEAR(F(5), 0.0, 1e-17) << "v = " << v;
+    EXPECT_NEAR(law.observedEnergy()(5), 0.0, 1e-20) << "v = " << v;
+  }
+}
+
 TEST(Tdpc, FeedIsOutsideTheObservedNetwork) {
   ImpedanceConfig c;  // the defaults: K_z = 0, a −20 N feed that does work on the plant
   Plant p;

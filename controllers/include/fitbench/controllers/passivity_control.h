@@ -8,7 +8,8 @@
 //   α_i(n) = −W_i / (T ẋ_i²) if W_i < 0, else 0       (clipped to alpha_max_i)
 //   F_i = F_inner,i − α_i ẋ_i,   E_i(n) = W_i + α_i ẋ_i² T  (≥ 0 unless clipped)
 // The damper dissipates exactly the energy the observer saw generated, so the
-// observed energy stays non-negative.
+// observed energy stays non-negative. Its force α ẋ = −W / (T ẋ) is computed as
+// such, so that a vanishing velocity cannot overflow it.
 #pragma once
 
 #include "fitbench/controllers/task_space.h"
