@@ -137,6 +137,13 @@ std::vector<GateSample> readGateInput(const std::string& path, const std::string
   return out;
 }
 
+namespace {
+long faults(const GateSample& s) {
+  return static_cast<long>(std::count_if(s.outcomes.begin(), s.outcomes.end(),
+                                         [](const auto& h_oc) { return h_oc.second == "sim_fault"; }));
+}
+}  // namespace
+
 GateReport gate(const std::vector<GateSample>& base, const std::vector<GateSample>& now, const GateOptions& o) {
   GateReport rep;
   std::map<std::string, const GateSample*> by_id;
@@ -193,6 +200,15 @@ GateReport gate(const std::vector<GateSample>& base, const std::vector<GateSampl
       const MannWhitney m = mannWhitney(a, c);
       tests.push_back({idx, name, m.p, m.probability});
     };
+    // Simulation faults (a controller's non-finite torque, a blown-up step) are
+    // failures for success alike, so a row can trade its stuck episodes for
+    // faults and keep its success rate: their share is tested on its own.
+    if (!b.outcomes.empty() && !n.outcomes.empty()) {
+      const long fb = faults(b), fn = faults(n), ob = static_cast<long>(b.outcomes.size()),
+                 on = static_cast<long>(n.outcomes.size());
+      tests.push_back({idx, "faults", fb * on == fn * ob ? 1.0 : boschlooExact(fn, on, fb, ob),
+                       static_cast<double>(fn) / on - static_cast<double>(fb) / ob});
+    }
     graded("depth fraction", n.depth_fraction, b.depth_fraction, 1);
     graded("peak |F|", n.peak_force_N, b.peak_force_N, -1);
     graded("time to 50 % depth", n.time_to_half_s, b.time_to_half_s, -1);
@@ -213,9 +229,10 @@ GateReport gate(const std::vector<GateSample>& base, const std::vector<GateSampl
     if (adjusted[i] > o.alpha) continue;
     GateRow& row = rep.rows[tests[i].row];
     const Test& t = tests[i];
-    const bool better = t.metric == "success" ? t.effect > 0 : t.effect > 0.5;
-    const std::string what = t.metric == "success" ? "success " + fmt("%+.0f", 100 * t.effect) + " points"
-                                                   : t.metric + ": P(new better) = " + fmt("%.2f", t.effect);
+    const bool share = t.metric == "success" || t.metric == "faults";
+    const bool better = t.metric == "success" ? t.effect > 0 : t.metric == "faults" ? t.effect < 0 : t.effect > 0.5;
+    const std::string what = share ? t.metric + " " + fmt("%+.0f", 100 * t.effect) + " points"
+                                   : t.metric + ": P(new better) = " + fmt("%.2f", t.effect);
     row.verdict = "different";
     row.detail += (row.detail.empty() ? "" : "; ") + std::string(better ? "better" : "worse") + ": " + what +
                   " (p = " + fmt("%.2g", t.p) + ", Holm " + fmt("%.2g", adjusted[i]) + ")";
@@ -230,6 +247,15 @@ GateReport gate(const std::vector<GateSample>& base, const std::vector<GateSampl
     const Interval d = differenceInterval(kn, nn, kb, nb);
     double need = std::max(std::abs(d.lo), std::abs(d.hi)) / o.success_margin;  // > 1: too wide
     std::string widest = "success " + fmt("%+.0f", 100 * d.lo) + "…" + fmt("%+.0f", 100 * d.hi) + " points";
+    if (!m.b->outcomes.empty() && !m.n->outcomes.empty()) {
+      const Interval f = differenceInterval(faults(*m.n), static_cast<long>(m.n->outcomes.size()), faults(*m.b),
+                                            static_cast<long>(m.b->outcomes.size()));
+      const double r = std::max(std::abs(f.lo), std::abs(f.hi)) / o.success_margin;
+      if (r > need) {
+        need = r;
+        widest = "faults " + fmt("%+.0f", 100 * f.lo) + "…" + fmt("%+.0f", 100 * f.hi) + " points";
+      }
+    }
     const auto probe = [&](const char* name, const std::vector<double>& x, const std::vector<double>& y, double sign) {
       if (!recorded(x) || !recorded(y)) return;
       std::vector<double> a, c;

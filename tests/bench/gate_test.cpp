@@ -53,6 +53,24 @@ TEST(Gate, ABetterGradedMetricIsDifferentAndBetter) {
   EXPECT_NE(only(r).detail.find("better: depth fraction"), std::string::npos) << only(r).detail;
 }
 
+// Faults replacing stuck episodes leave success alone (0 of 120 both), and the
+// gate still calls the row different, and worse: the case of tdpc on the
+// baseline-ISA build before its damper was fixed (22 of 120 faults).
+TEST(Gate, FaultsInPlaceOfStuckEpisodesAreDifferentAndWorse) {
+  GateSample with_faults = row("a", 0, 120);
+  for (int i = 0; i < 22; ++i) with_faults.outcomes[i].second = "sim_fault";
+  const GateReport r = gate({row("a", 0, 120)}, {with_faults});
+  EXPECT_EQ(only(r).verdict, "different") << only(r).detail;
+  EXPECT_NE(only(r).detail.find("worse: faults +18 points"), std::string::npos) << only(r).detail;
+  EXPECT_EQ(r.exit_code, 3);
+  const GateReport back = gate({with_faults}, {row("a", 0, 120)});
+  EXPECT_NE(only(back).detail.find("better: faults -18 points"), std::string::npos) << only(back).detail;
+  // One fault in 120 against none is no evidence either way.
+  GateSample one = row("a", 0, 120);
+  one.outcomes[0].second = "sim_fault";
+  EXPECT_EQ(only(gate({row("a", 0, 120)}, {one})).verdict, "same");
+}
+
 TEST(Gate, TooFewEpisodesAreUndecidedAndSayHowManyWouldDo) {
   const GateReport r = gate({row("a", 8, 16)}, {row("a", 6, 16)});
   EXPECT_EQ(only(r).verdict, "undecided") << only(r).detail;
