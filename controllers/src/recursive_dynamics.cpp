@@ -1,6 +1,7 @@
 #include "recursive_dynamics.h"
 
 #include "sincos.h"
+#include "spatial_inertia.h"
 
 #include <kdl_parser/kdl_parser.hpp>
 
@@ -183,22 +184,12 @@ struct S3 {  // symmetric: xx, yy, zz, xy, xz, yz
   }
 };
 
-// Spatial inertia about B's origin, B axes: (m, h = m c, I_O).
-struct Body {
-  double m;
-  V3 h;
-  S3 I;
-  // Momentum [n; p] of the motion [w; v].
-  void apply(const V3& w, const V3& v, V3& n, V3& f) const {
-    n = I * w + cross(h, v);
-    f = m * v - cross(h, w);
-  }
-  void add(const Body& o) {
-    m += o.m;
-    h += o.h;
-    I += o.I;
-  }
-};
+using Body = SpatialInertia<double, V3, S3>;
+inline void add(Body& a, const Body& b) {
+  a.m += b.m;
+  a.h += b.h;
+  a.I += b.I;
+}
 
 }  // namespace
 
@@ -285,7 +276,7 @@ void computeRecursiveScalar(const RecursiveChain& ch, const Vector7& q, const Ve
     Body Ic{0, {0, 0, 0}, {0, 0, 0, 0, 0, 0}};
     const V3 g_B = v3(ch.gravity_B);
     for (int j = kNumJoints - 1; j >= 0; --j) {
-      Ic.add(I[j]);
+      add(Ic, I[j]);
       if (out.g) (*out.g)(j) = -dot(z[j], cross(Ic.h - Ic.m * o[j], g_B));
       if (out.M) {
         V3 n, f;

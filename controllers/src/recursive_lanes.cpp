@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "sincos.h"
+#include "spatial_inertia.h"
 
 namespace fitbench::controllers::detail {
 
@@ -36,8 +37,6 @@ struct L {
 inline L operator+(const L& x, const L& y) { return {x.a + y.a, x.b + y.b}; }
 inline L operator-(const L& x, const L& y) { return {x.a - y.a, x.b - y.b}; }
 inline L operator*(const L& x, const L& y) { return {x.a * y.a, x.b * y.b}; }
-inline L operator*(double s, const L& y) { return {bc(s) * y.a, bc(s) * y.b}; }
-inline L& operator+=(L& x, const L& y) { return x = x + y; }
 inline L load(const std::array<double, 8>& v) { return {_mm256_loadu_pd(v.data()), _mm256_loadu_pd(v.data() + 4)}; }
 inline L load7(const double* v) {  // lane 7 zero, no read past v[6]
   return {_mm256_loadu_pd(v), _mm256_maskload_pd(v + 4, _mm256_setr_epi64x(-1, -1, -1, 0))};
@@ -93,17 +92,7 @@ inline LS3 suffixSum(const LS3& s) {
   return {suffixSum(s.xx), suffixSum(s.yy), suffixSum(s.zz), suffixSum(s.xy), suffixSum(s.xz), suffixSum(s.yz)};
 }
 
-// One rigid body per lane, about B's origin in B's axes: (m, h = m c, I_O).
-struct LBody {
-  L m;
-  L3 h;
-  LS3 I;
-  // Momentum [n; p] of the motion [w; v].
-  void apply(const L3& w, const L3& v, L3& n, L3& f) const {
-    n = I * w + cross(h, v);
-    f = m * v - cross(h, w);
-  }
-};
+using LBody = SpatialInertia<L, L3, LS3>;  // one rigid body per lane
 
 // A 3-vector in one register, lane 3 zero.
 inline d4 rotate(const d4 c[3], const double* v) { return c[0] * bc(v) + c[1] * bc(v + 1) + c[2] * bc(v + 2); }
